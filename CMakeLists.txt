@@ -1,0 +1,52 @@
+# GripperLab: designs parallel-jaw gripper fingers by simulating grasps (Wolniakowski et al. 2017).
+cmake_minimum_required(VERSION 3.25)
+project(GripperLab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Build types: Release (default), Debug, RelWithDebInfo, and Sanitize = ASan + UBSan with frame pointers, for running
+# the test suite under the sanitizers (`cmake -DCMAKE_BUILD_TYPE=Sanitize`).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    CACHE STRING "Flags of the Sanitize build type" FORCE)
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "" FORCE)
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "" FORCE)
+
+# GRIPPERLAB_WERROR: treat warnings as errors (CI turns it on; off by default so a newer compiler's new warning does
+# not stop a user's build).
+option(GRIPPERLAB_WERROR "Treat compiler warnings as errors" OFF)
+# GRIPPERLAB_BUILD_TESTS: build the GoogleTest suite under tests/ and register it with CTest.
+option(GRIPPERLAB_BUILD_TESTS "Build the unit tests" ON)
+
+# Every dependency is a Debian 12 package (see setup.sh for the list).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(Simbody REQUIRED)
+find_package(fcl REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+
+# Warnings for our own targets only (third-party headers are included as SYSTEM by their imported targets).
+add_library(gripperlab_warnings INTERFACE)
+target_compile_options(gripperlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                       $<$<BOOL:${GRIPPERLAB_WERROR}>:-Werror>)
+
+# Modules; dependencies flow one way: runner -> sim -> geometry, report -> geometry.
+add_subdirectory(geometry)
+add_subdirectory(sim)
+add_subdirectory(report)
+add_subdirectory(runner)
+
+if(GRIPPERLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+// Design feasibility (paper Section 4.6): the volume index V (eq. 11) and the stress index zeta (eqs. 12-14).
+//
+// Stress: the worst case of the paper, the full closing force at the very tip, perpendicular to the grasping face,
+// bending the finger as a cantilever clamped at its base. At each station x the section of the real finger mesh
+// (exact plane slice: chamfer, cutout and tilt included) gives sigma(x) = M(x) c / I, with M = F (length - x), I the
+// section's second moment about its centroidal axis parallel to y, and c its largest distance from that axis; for a
+// rectangular section this is the paper's 6 M / (b h^2). Stations run every length/400 from the base plus at every
+// mesh vertex's x, and stop 1 mm short of the tip: under a tip load a knife-edge tip has unbounded stress at the tip
+// itself, and the original implementation sampled every 1 mm.
+#pragma once
+
+#include <vector>
+
+#include "geometry/finger.hpp"
+#include "geometry/mesh.hpp"
+
+namespace glab {
+
+// Design-context limits. Defaults are the paper's (Section 5.1.1): Vmax = 100 cm^3, sigma_limit = 100 kPa. The
+// original implementation's tasks used 10 MPa and later 25 MPa for printed plastic: with 100 kPa most real fingers
+// score zeta = 0, so experiments set their own.
+struct FeasibilityLimits {
+  double max_volume = 100e-6;   // m^3 (one finger)
+  double stress_limit = 100e3;  // Pa
+};
+
+struct Section {
+  double area = 0;           // m^2
+  double centroid_z = 0;     // m
+  double second_moment = 0;  // m^4, about the centroidal axis parallel to y
+  double extreme_fibre = 0;  // m, largest |z - centroid_z|
+};
+
+// Section of a closed, outward mesh in frame F by the plane x = const.
+Section section_at(const TriangleMesh& finger_F, double x);
+
+struct StressProfile {
+  std::vector<double> x, sigma;  // m, Pa
+  double max_stress = 0;         // Pa
+  double x_at_max = 0;           // m
+};
+StressProfile stress_profile(const TriangleMesh& finger_F, double length, double tip_force);
+
+double volume_index(double volume, double max_volume);  // eq. 11
+double stress_index(double max_stress, double limit);   // eq. 14
+
+struct Feasibility {
+  double volume = 0;      // m^3, one finger
+  double max_stress = 0;  // Pa
+  double x_at_max = 0;    // m from the base
+  double V = 0, zeta = 0;
+};
+Feasibility evaluate_feasibility(const FingerDesign& design, const TriangleMesh& finger_F,
+                                 const FeasibilityLimits& limits = {});
+
+}  // namespace glab

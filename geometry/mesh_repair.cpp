@@ -1,0 +1,450 @@
+#include "geometry/mesh_repair.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <optional>
+#include <tuple>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "geometry/detail/polygon.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/mass_properties.hpp"
+
+namespace glab {
+namespace {
+
+using Face = std::array<int, 3>;
+
+std::uint64_t edge_key(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+std::string mm(double metres) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << metres * 1e3 << " mm";
+  return s.str();
+}
+
+// Step 1: merge vertices within `tol` (grid hashing with the 27 neighbouring cells), then drop unused ones.
+std::size_t weld_vertices(TriangleMesh& mesh, double tol) {
+  if (mesh.vertices.empty() || tol <= 0) return 0;
+  struct CellHash {
+    std::size_t operator()(const std::array<long long, 3>& c) const {
+      return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+    }
+  };
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> grid;
+  std::vector<int> remap(mesh.vertices.size());
+  std::vector<Eigen::Vector3d> kept;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& p = mesh.vertices[i];
+    const std::array<long long, 3> cell = {static_cast<long long>(std::floor(p.x() / tol)),
+                                           static_cast<long long>(std::floor(p.y() / tol)),
+                                           static_cast<long long>(std::floor(p.z() / tol))};
+    int found = -1;
+    for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+      for (long long dy = -1; dy <= 1 && found < 0; ++dy)
+        for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+          auto it = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          if (it == grid.end()) continue;
+          for (int k : it->second)
+            if ((kept[k] - p).norm() <= tol) {
+              found = k;
+              break;
+            }
+        }
+    if (found < 0) {
+      found = static_cast<int>(kept.size());
+      kept.push_back(p);
+      grid[cell].push_back(found);
+    }
+    remap[i] = found;
+  }
+  for (auto& f : mesh.faces)
+    for (int& v : f) v = remap[v];
+  const std::size_t merged = mesh.vertices.size() - kept.size();
+  mesh.vertices = std::move(kept);
+  return merged;
+}
+
+// Step 2: faces with repeated corners or (near) zero area, and repeated faces.
+void drop_bad_faces(TriangleMesh& mesh, double diag, RepairReport& report) {
+  const double min_twice_area = 1e-14 * diag * diag;
+  std::set<std::array<int, 3>> seen;
+  std::vector<Face> kept;
+  kept.reserve(mesh.faces.size());
+  for (const auto& f : mesh.faces) {
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
+      ++report.degenerate_faces_dropped;
+      continue;
+    }
+    const auto& a = mesh.vertices[f[0]];
+    if ((mesh.vertices[f[1]] - a).cross(mesh.vertices[f[2]] - a).norm() <= min_twice_area) {
+      ++report.degenerate_faces_dropped;
+      continue;
+    }
+    std::array<int, 3> sorted = f;
+    std::sort(sorted.begin(), sorted.end());
+    if (!seen.insert(sorted).second) {
+      ++report.duplicate_faces_dropped;
+      continue;
+    }
+    kept.push_back(f);
+  }
+  mesh.faces = std::move(kept);
+}
+
+// Directed half-edges that have no opposite partner: the open boundary (with multiplicity for non-manifold edges).
+std::vector<std::pair<int, int>> unpaired_half_edges(const TriangleMesh& mesh) {
+  std::unordered_map<std::uint64_t, int> count;  // directed edge -> uses
+  for (const auto& f : mesh.faces)
+    for (int i = 0; i < 3; ++i) ++count[edge_key(f[i], f[(i + 1) % 3])];
+  std::vector<std::pair<int, int>> open;
+  for (const auto& f : mesh.faces)
+    for (int i = 0; i < 3; ++i) {
+      const int a = f[i], b = f[(i + 1) % 3];
+      auto it = count.find(edge_key(a, b));
+      if (it->second <= 0) continue;
+      auto back = count.find(edge_key(b, a));
+      if (back != count.end() && back->second > 0) {
+        --it->second;  // pair one forward use with one backward use
+        --back->second;
+        continue;
+      }
+      --it->second;
+      open.emplace_back(a, b);
+    }
+  return open;
+}
+
+// Step 3: a vertex that lies on the interior of an open edge splits the face that owns that edge.
+std::size_t split_tjunctions(TriangleMesh& mesh, double tol) {
+  std::size_t splits = 0;
+  for (int pass = 0; pass < 4; ++pass) {
+    const auto open = unpaired_half_edges(mesh);
+    if (open.empty() || open.size() > 20000) break;  // a huge boundary is not a crack; leave it to hole filling
+    std::set<int> boundary_vertices;
+    for (auto [a, b] : open) {
+      boundary_vertices.insert(a);
+      boundary_vertices.insert(b);
+    }
+    // For every open edge, the boundary vertices on its interior, by parameter along the edge.
+    std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> on_edge;
+    for (auto [a, b] : open) {
+      const Eigen::Vector3d pa = mesh.vertices[a], d = mesh.vertices[b] - pa;
+      const double len2 = d.squaredNorm();
+      for (int v : boundary_vertices) {
+        if (v == a || v == b) continue;
+        const double t = (mesh.vertices[v] - pa).dot(d) / len2;
+        if (t <= 1e-9 || t >= 1 - 1e-9) continue;
+        if ((pa + t * d - mesh.vertices[v]).norm() <= tol) on_edge[{a, b}].emplace_back(t, v);
+      }
+    }
+    if (on_edge.empty()) break;
+    std::vector<Face> faces;
+    faces.reserve(mesh.faces.size() + on_edge.size() * 2);
+    for (const auto& f : mesh.faces) {
+      int split_side = -1;
+      for (int i = 0; i < 3 && split_side < 0; ++i)
+        if (on_edge.count({f[i], f[(i + 1) % 3]})) split_side = i;
+      if (split_side < 0) {
+        faces.push_back(f);
+        continue;
+      }
+      const int a = f[split_side], b = f[(split_side + 1) % 3], c = f[(split_side + 2) % 3];
+      auto points = on_edge[{a, b}];
+      on_edge.erase({a, b});  // each open half-edge belongs to exactly one face
+      std::sort(points.begin(), points.end());
+      int prev = a;
+      for (auto [t, v] : points) {
+        faces.push_back({prev, v, c});
+        prev = v;
+        ++splits;
+      }
+      faces.push_back({prev, b, c});
+    }
+    mesh.faces = std::move(faces);
+  }
+  return splits;
+}
+
+// Caps one simple loop of open edges (given in hole order). Ear clipping in the loop's best-fit plane; a fan around
+// a new centroid vertex when the projected loop is not simple or a diagonal would reuse an existing edge (the fan
+// only adds edges to its new vertex, so it never makes an edge non-manifold).
+void cap_loop(TriangleMesh& mesh, const std::vector<int>& loop, const std::unordered_map<std::uint64_t, int>& face_of,
+              RepairReport& report) {
+  double perimeter = 0;
+  Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
+  std::set<std::uint64_t> loop_edges;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const int a = loop[i], b = loop[(i + 1) % loop.size()];
+    const Eigen::Vector3d &p = mesh.vertices[a], &q = mesh.vertices[b];
+    perimeter += (q - p).norm();
+    newell += p.cross(q);
+    centroid += p;
+    loop_edges.insert(edge_key(std::min(a, b), std::max(a, b)));
+  }
+  centroid /= static_cast<double>(loop.size());
+  std::vector<Face> cap;
+  if (newell.norm() > 0) {
+    const Eigen::Vector3d n = newell.normalized();
+    const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+    std::vector<Eigen::Vector2d> flat;
+    for (int idx : loop) {
+      const Eigen::Vector3d r = mesh.vertices[idx] - centroid;
+      flat.emplace_back(r.dot(u), r.dot(v));
+    }
+    if (auto tris = detail::triangulate_polygon(flat))
+      for (const auto& t : *tris) cap.push_back({loop[t[0]], loop[t[1]], loop[t[2]]});
+    bool reuses_edge = false;
+    for (const auto& t : cap)
+      for (int i = 0; i < 3; ++i) {
+        const int p = t[i], q = t[(i + 1) % 3];
+        if (loop_edges.count(edge_key(std::min(p, q), std::max(p, q)))) continue;
+        if (face_of.count(edge_key(p, q)) || face_of.count(edge_key(q, p))) reuses_edge = true;
+      }
+    if (reuses_edge) cap.clear();
+  }
+  if (cap.empty()) {
+    const int c = static_cast<int>(mesh.vertices.size());
+    mesh.vertices.push_back(centroid);
+    for (std::size_t i = 0; i < loop.size(); ++i) cap.push_back({loop[i], loop[(i + 1) % loop.size()], c});
+  }
+  mesh.faces.insert(mesh.faces.end(), cap.begin(), cap.end());
+  ++report.holes_filled;
+  report.hole_triangles_added += cap.size();
+  report.largest_hole_perimeter = std::max(report.largest_hole_perimeter, perimeter);
+}
+
+// A loop through one vertex twice (two holes touching at a corner) becomes several simple loops.
+std::vector<std::vector<int>> split_at_repeated_vertices(std::vector<int> loop) {
+  std::vector<std::vector<int>> simple;
+  for (bool split = true; split;) {
+    split = false;
+    std::map<int, std::size_t> seen_at;
+    for (std::size_t j = 0; j < loop.size() && !split; ++j) {
+      const auto [it, fresh] = seen_at.emplace(loop[j], j);
+      if (fresh) continue;
+      const auto first = loop.begin() + static_cast<std::ptrdiff_t>(it->second);
+      const auto last = loop.begin() + static_cast<std::ptrdiff_t>(j);
+      simple.emplace_back(first, last);
+      loop.erase(first, last);
+      split = true;
+    }
+  }
+  simple.push_back(std::move(loop));
+  return simple;
+}
+
+// Step 4: trace loops of open edges and cap them.
+void fill_holes(TriangleMesh& mesh, RepairReport& report) {
+  const auto open = unpaired_half_edges(mesh);
+  if (open.empty()) return;
+  // Which face owns each directed edge; which directed edges are open.
+  std::unordered_map<std::uint64_t, int> face_of;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) face_of[edge_key(mesh.faces[f][i], mesh.faces[f][(i + 1) % 3])] = static_cast<int>(f);
+  std::set<std::uint64_t> open_set;
+  for (auto [a, b] : open) open_set.insert(edge_key(a, b));
+  auto before = [&](int f, int v) {  // the corner preceding v in face f
+    const auto& t = mesh.faces[f];
+    return t[0] == v ? t[2] : t[1] == v ? t[0] : t[1];
+  };
+  // The open edge that follows (a -> b) around the hole: walk the fan of faces around a, across paired edges, until
+  // an open edge ending at a. Walking the fan (rather than taking any open edge at a) keeps two holes that touch at
+  // one vertex apart.
+  auto next_open = [&](int a, int b) -> std::optional<std::pair<int, int>> {
+    int f = face_of.at(edge_key(a, b));
+    for (int guard = 0; guard < 256; ++guard) {
+      const int x = before(f, a);
+      if (open_set.count(edge_key(x, a))) return std::make_pair(x, a);
+      auto it = face_of.find(edge_key(a, x));
+      if (it == face_of.end()) return std::nullopt;
+      f = it->second;
+    }
+    return std::nullopt;
+  };
+  std::set<std::uint64_t> used;
+  std::vector<std::vector<int>> loops;
+  for (auto [a0, b0] : open) {
+    if (used.count(edge_key(a0, b0))) continue;
+    // The hole is traversed opposite to the faces around it, so caps come out oriented like their neighbours.
+    std::vector<int> loop;
+    bool closed_loop = false;
+    int a = a0, b = b0;
+    for (std::size_t guard = 0; guard <= open.size(); ++guard) {
+      if (!used.insert(edge_key(a, b)).second) break;
+      loop.push_back(b);
+      const auto nxt = next_open(a, b);
+      if (!nxt) break;
+      if (nxt->first == a0 && nxt->second == b0) {
+        closed_loop = true;
+        break;
+      }
+      std::tie(a, b) = *nxt;
+    }
+    if (!closed_loop) continue;
+    for (auto& simple : split_at_repeated_vertices(std::move(loop)))
+      if (simple.size() >= 3) loops.push_back(std::move(simple));
+  }
+  for (const auto& loop : loops) cap_loop(mesh, loop, face_of, report);
+}
+
+// Number of crossings of the ray p + t*dir (t > 0) with the faces listed.
+int ray_crossings(const TriangleMesh& mesh, const std::vector<int>& faces, const Eigen::Vector3d& p,
+                  const Eigen::Vector3d& dir) {
+  int hits = 0;
+  for (int fi : faces) {
+    const auto& f = mesh.faces[fi];
+    const Eigen::Vector3d &a = mesh.vertices[f[0]], e1 = mesh.vertices[f[1]] - a, e2 = mesh.vertices[f[2]] - a;
+    const Eigen::Vector3d h = dir.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-300) continue;
+    const Eigen::Vector3d s = p - a;
+    const double u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = dir.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(q) / det > 0) ++hits;
+  }
+  return hits;
+}
+
+// Step 5: consistent orientation within each shell, then (if `outward`) each shell outward, or inward for cavities.
+void orient(TriangleMesh& mesh, RepairReport& report, bool outward) {
+  const std::size_t nf = mesh.faces.size();
+  std::unordered_map<std::uint64_t, std::vector<int>> faces_of_edge;  // undirected
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int a = mesh.faces[f][i], b = mesh.faces[f][(i + 1) % 3];
+      faces_of_edge[edge_key(std::min(a, b), std::max(a, b))].push_back(static_cast<int>(f));
+    }
+  auto traverses = [&](int f, int a, int b) {
+    const auto& t = mesh.faces[f];
+    for (int i = 0; i < 3; ++i)
+      if (t[i] == a && t[(i + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<int> shell(nf, -1);
+  std::vector<std::vector<int>> shells;
+  for (std::size_t seed = 0; seed < nf; ++seed) {
+    if (shell[seed] >= 0) continue;
+    const int id = static_cast<int>(shells.size());
+    shells.emplace_back();
+    std::deque<int> queue = {static_cast<int>(seed)};
+    shell[seed] = id;
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      shells[id].push_back(f);
+      for (int i = 0; i < 3; ++i) {
+        const int a = mesh.faces[f][i], b = mesh.faces[f][(i + 1) % 3];
+        const auto& around = faces_of_edge[edge_key(std::min(a, b), std::max(a, b))];
+        if (around.size() != 2) continue;  // orientation only propagates across manifold edges
+        const int g = around[0] == f ? around[1] : around[0];
+        if (shell[g] >= 0) continue;
+        if (traverses(g, a, b)) {  // same direction as f: g is flipped relative to f
+          std::swap(mesh.faces[g][1], mesh.faces[g][2]);
+          ++report.faces_reoriented;
+        }
+        shell[g] = id;
+        queue.push_back(g);
+      }
+    }
+  }
+  report.shells = shells.size();
+  if (!outward) return;
+  // A slanted ray direction avoids grazing the axis-aligned faces CAD parts are full of.
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    TriangleMesh part;
+    part.vertices = mesh.vertices;
+    for (int f : shells[s]) part.faces.push_back(mesh.faces[f]);
+    const double vol = signed_volume(part);
+    int depth = 0;
+    if (shells.size() > 1) {
+      const Eigen::Vector3d probe = mesh.vertices[mesh.faces[shells[s][0]][0]];
+      for (std::size_t o = 0; o < shells.size(); ++o)
+        if (o != s) depth += ray_crossings(mesh, shells[o], probe, dir) % 2;
+    }
+    const bool want_positive = depth % 2 == 0;
+    if ((vol < 0) == want_positive && vol != 0) {
+      for (int f : shells[s]) std::swap(mesh.faces[f][1], mesh.faces[f][2]);
+      ++report.shells_turned_outward;
+    }
+  }
+}
+
+void drop_unused_vertices(TriangleMesh& mesh) {
+  std::vector<int> remap(mesh.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> kept;
+  for (auto& f : mesh.faces)
+    for (int& v : f) {
+      if (remap[v] < 0) {
+        remap[v] = static_cast<int>(kept.size());
+        kept.push_back(mesh.vertices[v]);
+      }
+      v = remap[v];
+    }
+  mesh.vertices = std::move(kept);
+}
+
+}  // namespace
+
+TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, RepairReport& report) {
+  report.input_vertices = mesh.vertices.size();
+  report.input_triangles = mesh.faces.size();
+  for (const auto& v : mesh.vertices) GLAB_ASSERT(v.allFinite());  // the loader rejects non-finite input
+  const double diag = mesh.bounding_box().diagonal().norm();
+  const double tol = options.weld_tolerance * diag;
+
+  report.vertices_merged = weld_vertices(mesh, tol);
+  {
+    const EdgeCounts before = count_edges(mesh);
+    report.open_edges_found = before.boundary_edges;
+    report.nonmanifold_edges_found = before.nonmanifold_edges;
+  }
+  drop_bad_faces(mesh, diag, report);
+  // Consistent winding first: a flipped face's edges would otherwise look open to the crack and hole repairs.
+  orient(mesh, report, false);
+  report.tjunctions_split = split_tjunctions(mesh, tol);
+  if (options.fill_holes) fill_holes(mesh, report);
+  drop_unused_vertices(mesh);
+  orient(mesh, report, true);
+  report.final_edges = count_edges(mesh);
+  report.closed = report.final_edges.closed_manifold() && !mesh.faces.empty();
+
+  auto act = [&](std::size_t n, const std::string& what) {
+    if (n) report.actions.push_back(std::to_string(n) + " " + what);
+  };
+  act(report.vertices_merged, "duplicate vertices merged");
+  act(report.degenerate_faces_dropped, "degenerate faces dropped");
+  act(report.duplicate_faces_dropped, "duplicate faces dropped");
+  act(report.tjunctions_split, "T-junctions split");
+  if (report.holes_filled)
+    report.actions.push_back(std::to_string(report.holes_filled) + " holes filled with " +
+                             std::to_string(report.hole_triangles_added) + " triangles (largest perimeter " +
+                             mm(report.largest_hole_perimeter) + ")");
+  act(report.faces_reoriented, "faces reoriented to match their neighbours");
+  act(report.shells_turned_outward, "inside-out shells turned outward");
+
+  if (report.open_edges_found || report.nonmanifold_edges_found)
+    report.warnings.push_back("mesh is not watertight: " + std::to_string(report.open_edges_found) +
+                              " open edges, " + std::to_string(report.nonmanifold_edges_found) +
+                              " non-manifold edges" + (report.closed ? " (repaired: now closed)" : ""));
+  if (!report.closed)
+    report.warnings.push_back("mesh is still not closed after repair (" +
+                              std::to_string(report.final_edges.boundary_edges) + " open, " +
+                              std::to_string(report.final_edges.nonmanifold_edges) + " non-manifold, " +
+                              std::to_string(report.final_edges.misoriented_edges) +
+                              " misoriented edges): volume and inertia are approximate and it cannot be simulated");
+  return mesh;
+}
+
+}  // namespace glab

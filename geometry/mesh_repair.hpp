@@ -1,0 +1,50 @@
+// Validation and repair of imported meshes. Real CAD exports are often not watertight; simulation and mass
+// properties need a closed, outward-oriented surface. The treatment, in order:
+//  1. weld vertices closer than `weld_tolerance` x the bounding-box diagonal;
+//  2. drop degenerate faces (repeated or collinear corners) and duplicate faces;
+//  3. split faces at T-junctions (a vertex lying on another face's open edge), which closes cracks without new area;
+//  4. fill each remaining hole (a loop of open edges) with a cap: ear clipping in the loop's best-fit plane, or a fan
+//     around the loop's centroid when the projected loop is not simple;
+//  5. orient faces consistently across shared edges, then turn each connected shell outward (a shell nested inside
+//     an odd number of others is a cavity and is turned inward), so an inside-out file is never simulated inside out.
+// What is found and done is reported; a mesh that is still not closed keeps a warning and `closed == false`.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+
+namespace glab {
+
+struct RepairOptions {
+  double weld_tolerance = 1e-6;  // relative to the bounding-box diagonal
+  bool fill_holes = true;
+};
+
+struct RepairReport {
+  std::size_t input_vertices = 0;
+  std::size_t input_triangles = 0;
+  std::size_t open_edges_found = 0;         // after welding, before any repair
+  std::size_t nonmanifold_edges_found = 0;  // after welding, before any repair
+  std::size_t vertices_merged = 0;
+  std::size_t degenerate_faces_dropped = 0;
+  std::size_t duplicate_faces_dropped = 0;
+  std::size_t tjunctions_split = 0;
+  std::size_t holes_filled = 0;
+  std::size_t hole_triangles_added = 0;
+  double largest_hole_perimeter = 0;  // m
+  std::size_t faces_reoriented = 0;   // flipped to agree with their neighbours
+  std::size_t shells = 0;
+  std::size_t shells_turned_outward = 0;  // whole shells that were inside out
+  EdgeCounts final_edges;
+  bool closed = false;  // closed, manifold and consistently oriented after repair
+
+  std::vector<std::string> actions;   // one line per repair done
+  std::vector<std::string> warnings;  // one line per problem a user should know of
+};
+
+TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, RepairReport& report);
+
+}  // namespace glab

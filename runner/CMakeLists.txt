@@ -1,0 +1,13 @@
+# runner: the command line, configuration files and (later issues) experiment batches. It drives sim; the executable
+# `gripperlab` is its thin main().
+add_library(runner
+  cli.cpp
+  design_io.cpp
+  commands/finger_command.cpp
+  commands/mesh_info_command.cpp)
+target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(runner PUBLIC geometry sim nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp CLI11::CLI11 gripperlab_warnings)
+
+add_executable(gripperlab main.cpp)
+target_link_libraries(gripperlab PRIVATE runner gripperlab_warnings)

@@ -1,0 +1,117 @@
+// gripperlab finger: one design's mesh, volume, stress and feasibility indices; optional STL export.
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "geometry/errors.hpp"
+#include "geometry/feasibility.hpp"
+#include "geometry/finger.hpp"
+#include "geometry/mesh_io.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/design_io.hpp"
+
+namespace glab {
+namespace {
+
+struct FingerArgs {
+  std::string design_file;
+  std::vector<std::string> overrides;
+  std::string export_prefix;
+  bool json = false;
+  double volume_limit_cm3 = FeasibilityLimits{}.max_volume * 1e6;
+  double stress_limit_pa = FeasibilityLimits{}.stress_limit;
+  double resolution = FingerMeshOptions{}.face_resolution;
+};
+
+const char* unit_label(ParameterUnit u) {
+  switch (u) {
+    case ParameterUnit::metre: return "m";
+    case ParameterUnit::radian: return "deg";
+    case ParameterUnit::newton: return "N";
+    case ParameterUnit::ratio: return "";
+  }
+  return "";
+}
+
+void run(const FingerArgs& args) {
+  FingerDesign design = args.design_file.empty() ? FingerDesign{} : load_design_file(args.design_file);
+  for (const auto& o : args.overrides) apply_override(design, o);
+  FingerMeshOptions mesh_options;
+  mesh_options.face_resolution = args.resolution;
+  FeasibilityLimits limits;
+  limits.max_volume = args.volume_limit_cm3 * 1e-6;
+  limits.stress_limit = args.stress_limit_pa;
+
+  nlohmann::json out;
+  out["design"] = design_to_json(design);
+  TriangleMesh mesh;
+  try {
+    mesh = make_finger_mesh(design, mesh_options);
+  } catch (const InputError& e) {
+    if (args.json) {
+      out["valid"] = false;
+      out["error"] = e.what();
+      std::cout << out.dump(2) << "\n";
+    }
+    throw;
+  }
+  const Feasibility f = evaluate_feasibility(design, mesh, limits);
+  std::vector<std::string> written;
+  if (!args.export_prefix.empty()) {
+    const FingerPair pair = make_finger_pair(design, design.max_opening(), mesh_options);
+    const std::string left = args.export_prefix + "-left.stl", right = args.export_prefix + "-right.stl";
+    save_stl(pair.left_G(), left, "GripperLab finger " + design.name + " left, gripper frame, open");
+    save_stl(pair.right_G(), right, "GripperLab finger " + design.name + " right, gripper frame, open");
+    written = {left, right};
+  }
+
+  if (args.json) {
+    out["valid"] = true;
+    out["triangles"] = mesh.triangle_count();
+    out["volume_cm3"] = f.volume * 1e6;
+    out["max_stress_pa"] = f.max_stress;
+    out["max_stress_x_m"] = f.x_at_max;
+    out["V"] = f.V;
+    out["zeta"] = f.zeta;
+    out["limits"] = {{"volume_cm3", args.volume_limit_cm3}, {"stress_pa", args.stress_limit_pa}};
+    out["exported"] = written;
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::printf("design \"%s\"\n", design.name.c_str());
+  for (const auto& p : finger_parameters())
+    std::printf("  %-14s %10.6g %-4s %s\n", p.name, user_value(design, p), unit_label(p.unit), p.meaning);
+  std::printf("mesh        %zu triangles, closed, grasping face at %.3g mm resolution\n", mesh.triangle_count(),
+              args.resolution * 1e3);
+  std::printf("volume      %.3f cm^3 per finger (limit %.6g cm^3)          V    = %.4f\n", f.volume * 1e6,
+              args.volume_limit_cm3, f.V);
+  std::printf("max stress  %.4g MPa at %.1f mm from the base (limit %.6g kPa)  zeta = %.4f\n", f.max_stress * 1e-6,
+              f.x_at_max * 1e3, args.stress_limit_pa * 1e-3, f.zeta);
+  for (const auto& w : written) std::printf("wrote %s\n", w.c_str());
+}
+
+}  // namespace
+
+void add_finger_command(CLI::App& app) {
+  auto args = std::make_shared<FingerArgs>();
+  CLI::App* cmd = app.add_subcommand("finger", "Generate a finger from its 12 parameters; print its volume, stress, "
+                                               "V and zeta; optionally export the pair as STL.");
+  cmd->add_option("--design", args->design_file, "Design YAML (lengths in m, angles in degrees, force in N)");
+  cmd->add_option("--set", args->overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)");
+  cmd->add_option("--export", args->export_prefix,
+                  "Write PREFIX-left.stl and PREFIX-right.stl: the pair in the gripper frame, fully open");
+  cmd->add_flag("--json", args->json, "Print one JSON object instead of text");
+  cmd->add_option("--volume-limit", args->volume_limit_cm3, "Vmax of the volume index, cm^3 per finger")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--stress-limit", args->stress_limit_pa, "sigma_limit of the stress index, Pa")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--resolution", args->resolution, "Mesh spacing on the grasping face, m")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 0.05));
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace glab

@@ -1,0 +1,28 @@
+// Finger designs at the user boundary: YAML files and NAME=VALUE overrides, in metres, newtons and degrees.
+// Converted to SI radians here, once.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "geometry/finger.hpp"
+
+namespace glab {
+
+// A design file is a YAML map of any of `name` and the 12 parameters (snake_case, as in finger_parameters());
+// missing parameters keep their defaults. Unknown keys, non-numbers and invalid designs throw InputError naming
+// the file, line, key and rule.
+FingerDesign load_design_file(const std::filesystem::path& path);
+FingerDesign parse_design_yaml(const std::string& text, const std::string& source);
+
+// "cut_angle=90" (degrees for angles). Throws InputError for an unknown name or a value that is not a number.
+void apply_override(FingerDesign& design, const std::string& assignment);
+
+// A parameter's value in user units (degrees for angles).
+double user_value(const FingerDesign& design, const ParameterInfo& p);
+
+nlohmann::json design_to_json(const FingerDesign& design);  // user units
+std::string design_to_yaml(const FingerDesign& design);     // loadable by load_design_file
+
+}  // namespace glab

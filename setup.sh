@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# GripperLab set-up on Debian 12: installs the Debian packages it needs (a no-op when they are present), builds, and
+# runs a job. Run from the repository root.
+#   ./setup.sh quickstart   install, build (Release), run the main job; results in out/quickstart/
+#   ./setup.sh test         install, build, run the whole test suite in Release and again under ASan + UBSan
+#   ./setup.sh install      the packages only
+#   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
+# With CI=true in the environment, compiler warnings are errors.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(
+  g++ cmake make pkg-config
+  libeigen3-dev libsimbody-dev libfcl-dev libassimp-dev libosmesa6-dev libembree-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+)
+JOBS=$(nproc 2>/dev/null || echo 2)
+WERROR=OFF
+[[ "${CI:-}" == "true" ]] && WERROR=ON
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]} == 0)); then
+    echo "setup: all ${#PACKAGES[@]} Debian packages are present"
+    return
+  fi
+  echo "setup: installing ${missing[*]}"
+  local sudo=()
+  [[ $(id -u) -ne 0 ]] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR TYPE
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGRIPPERLAB_WERROR="$WERROR" >/dev/null
+  cmake --build "$1" -j "$JOBS"
+}
+
+case "${1:-}" in
+  install)
+    install_packages ;;
+  build)
+    install_packages
+    build build Release ;;
+  quickstart)
+    install_packages
+    build build Release
+    mkdir -p out/quickstart
+    build/runner/gripperlab finger --export out/quickstart/standard | tee out/quickstart/finger.txt
+    build/runner/gripperlab finger --json >out/quickstart/finger.json
+    echo "setup: quickstart done: out/quickstart/finger.txt, finger.json, standard-left.stl, standard-right.stl" ;;
+  test)
+    install_packages
+    build build Release
+    ctest --test-dir build --output-on-failure -j "$JOBS"
+    build build-sanitize Sanitize
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" ;;
+  *)
+    sed -n '2,9p' "$0"
+    exit 1 ;;
+esac

@@ -1,0 +1,31 @@
+# Unit tests: GoogleTest under CTest, one file per source (geometry/finger.cpp <-> geometry/finger_test.cpp).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that read the paper's original meshes find them here; they skip, saying so, when the folder is absent.
+set(GRIPPERLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (paper, reference, objects)")
+
+function(gripperlab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main gripperlab_warnings ${GRIPPERLAB_TEST_LIBS})
+  target_compile_definitions(${name} PRIVATE GRIPPERLAB_SHARED_DIR="${GRIPPERLAB_SHARED_DIR}"
+                             GRIPPERLAB_EXE="$<TARGET_FILE:gripperlab>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(GRIPPERLAB_TEST_LIBS geometry)
+gripperlab_test(geometry_tests
+  geometry/mesh_test.cpp
+  geometry/mass_properties_test.cpp
+  geometry/shapes_test.cpp
+  geometry/mesh_repair_test.cpp
+  geometry/mesh_io_test.cpp
+  geometry/objects_test.cpp
+  geometry/finger_test.cpp
+  geometry/feasibility_test.cpp)
+
+set(GRIPPERLAB_TEST_LIBS runner)
+gripperlab_test(runner_tests
+  runner/design_io_test.cpp
+  runner/cli_test.cpp)
+add_dependencies(runner_tests gripperlab)

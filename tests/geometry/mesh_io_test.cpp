@@ -1,0 +1,189 @@
+#include "geometry/mesh_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "../test_support.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/shapes.hpp"
+
+namespace glab {
+namespace {
+
+void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string ascii_stl(const TriangleMesh& m, double scale) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "solid t\n";
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    s << " facet normal 0 0 0\n  outer loop\n";
+    for (int v : m.faces[f]) s << "   vertex " << m.vertices[v].transpose() * scale << "\n";
+    s << "  endloop\n endfacet\n";
+  }
+  s << "endsolid t\n";
+  return s.str();
+}
+
+template <typename Fn>
+std::string error_of(Fn&& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshIo, BinaryStlRoundTripKeepsTheVolume) {
+  const auto dir = test::temp_dir();
+  const TriangleMesh box = make_revolved({{0.02, 0}, {0.015, 0.03}, {0.015, 0.05}}, 32);
+  save_stl(box, dir / "part.stl");
+  const LoadedMesh back = load_mesh_file(dir / "part.stl");
+  EXPECT_TRUE(back.report.closed);
+  EXPECT_NEAR(signed_volume(back.mesh) / signed_volume(box), 1.0, 1e-6);  // STL stores floats
+}
+
+TEST(MeshIo, AsciiStlInMillimetres) {
+  const auto dir = test::temp_dir();
+  write_text(dir / "box_mm.stl", ascii_stl(make_box({0.04, 0.03, 0.02}), 1000.0));
+  LoadOptions mm;
+  mm.unit_scale = unit_scale_from_name("mm");
+  const LoadedMesh m = load_mesh_file(dir / "box_mm.stl", mm);
+  EXPECT_NEAR(signed_volume(m.mesh), 0.04 * 0.03 * 0.02, 1e-15);
+  // Read as metres the same file is 1000 times too large, and the loader says so.
+  const LoadedMesh metres = load_mesh_file(dir / "box_mm.stl");
+  EXPECT_NEAR(metres.mesh.bounding_box().sizes().x(), 40.0, 1e-9);
+  ASSERT_FALSE(metres.report.warnings.empty());
+  EXPECT_NE(metres.report.warnings.back().find("unit mm"), std::string::npos);
+}
+
+TEST(MeshIo, ObjAndPlyLoadToTheSameSolid) {
+  const auto dir = test::temp_dir();
+  const TriangleMesh box = make_box({1, 2, 3});
+  std::ostringstream obj, ply;
+  for (const auto& v : box.vertices) obj << "v " << v.transpose() << "\n";
+  for (const auto& f : box.faces) obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  ply << "ply\nformat ascii 1.0\nelement vertex " << box.vertices.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << box.faces.size()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& v : box.vertices) ply << v.transpose() << "\n";
+  for (const auto& f : box.faces) ply << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  write_text(dir / "box.obj", obj.str());
+  write_text(dir / "box.ply", ply.str());
+  for (const char* name : {"box.obj", "box.ply"}) {
+    const LoadedMesh m = load_mesh_file(dir / name);
+    EXPECT_TRUE(m.report.closed) << name;
+    EXPECT_NEAR(signed_volume(m.mesh), 6.0, 1e-9) << name;
+  }
+}
+
+TEST(MeshIo, InvertedFileIsNeverLoadedInsideOut) {
+  const auto dir = test::temp_dir();
+  TriangleMesh box = make_box({0.1, 0.1, 0.1});
+  box.flip_orientation();
+  write_text(dir / "inverted.stl", ascii_stl(box, 1.0));
+  const LoadedMesh m = load_mesh_file(dir / "inverted.stl");
+  EXPECT_EQ(m.report.shells_turned_outward, 1u);
+  EXPECT_NEAR(signed_volume(m.mesh), 1e-3, 1e-9);  // assimp reads STL as floats
+}
+
+TEST(MeshIo, ZeroAreaFacesAreDroppedAndReported) {
+  const auto dir = test::temp_dir();
+  std::string text = ascii_stl(make_box({1, 1, 1}), 1.0);
+  text.insert(text.rfind("endsolid"),
+              " facet normal 0 0 0\n  outer loop\n   vertex 0 0 0\n   vertex 0.5 0 0\n   vertex 1 0 0\n  endloop\n "
+              "endfacet\n");
+  write_text(dir / "sliver.stl", text);
+  const LoadedMesh m = load_mesh_file(dir / "sliver.stl");
+  EXPECT_EQ(m.report.degenerate_faces_dropped, 1u);
+  EXPECT_NEAR(signed_volume(m.mesh), 1.0, 1e-12);
+}
+
+TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
+  const auto dir = test::temp_dir();
+  write_text(dir / "empty.stl", "");
+  std::ofstream(dir / "noise.stl", std::ios::binary) << std::string("\x01\x02garbage\xff\xfe", 12) << "not a mesh";
+  std::string nan_stl = ascii_stl(make_box({1, 1, 1}), 1.0);
+  nan_stl.replace(nan_stl.find("vertex ") + 7, 1, "nan");
+  write_text(dir / "nan.stl", nan_stl);
+  write_text(dir / "flat.stl",
+             "solid f\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 2 0 0\n  "
+             "endloop\n endfacet\nendsolid f\n");
+  const std::pair<std::string, std::string> cases[] = {
+      {"missing.stl", "no such file"},
+      {"empty.stl", "empty"},
+      {"noise.stl", "cannot read"},
+      {"nan.stl", "non-finite"},
+      {"flat.stl", "degenerate"},
+  };
+  for (const auto& [file, expected] : cases) {
+    const std::string msg = error_of([&] { load_mesh_file(dir / file); });
+    EXPECT_NE(msg.find(file), std::string::npos) << msg;
+    EXPECT_NE(msg.find(expected), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(MeshIo, RandomBytesNeverCrash) {
+  const auto dir = test::temp_dir();
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::string bytes(84 + 50 * (trial % 3) + trial, '\0');  // some sizes look like binary STL
+    for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
+    const auto path = dir / ("noise" + std::to_string(trial) + ".stl");
+    std::ofstream(path, std::ios::binary) << bytes;
+    try {
+      const LoadedMesh m = load_mesh_file(path);
+      // Whatever assimp made of it, a result must be an honest one: finite and reported.
+      for (const auto& v : m.mesh.vertices) EXPECT_TRUE(v.allFinite());
+      if (!m.report.closed) {
+        EXPECT_FALSE(m.report.warnings.empty());
+      }
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
+    }
+  }
+}
+
+TEST(MeshIo, UnknownUnitIsRejected) {
+  EXPECT_NE(error_of([] { unit_scale_from_name("furlong", "--unit"); }).find("--unit 'furlong'"), std::string::npos);
+}
+
+TEST(MeshIo, PaperPumpLoadsWithWarningsAndNoCrash) {
+  const auto path = test::shared_object("pump.stl");
+  GLAB_REQUIRE_SHARED(path);
+  const LoadedMesh m = load_mesh_file(path);
+  EXPECT_EQ(m.report.input_triangles, 3259u);
+  EXPECT_EQ(m.report.open_edges_found, 402u);  // 405 edges not shared by exactly two faces: 402 open, 3 by three
+  EXPECT_EQ(m.report.nonmanifold_edges_found, 3u);
+  ASSERT_FALSE(m.report.warnings.empty());
+  EXPECT_NE(m.report.warnings[0].find("not watertight"), std::string::npos);
+  EXPECT_GT(m.report.holes_filled, 30u);
+  // Bounding box of the original: 133.5 x 95.2 x 54.7 mm.
+  const Eigen::Vector3d size = m.mesh.bounding_box().sizes() * 1e3;
+  EXPECT_NEAR(size.x(), 133.5, 0.1);
+  EXPECT_NEAR(size.y(), 95.2, 0.1);
+  EXPECT_NEAR(size.z(), 54.7, 0.1);
+  if (!m.report.closed) {
+    EXPECT_NE(m.report.warnings.back().find("approximate"), std::string::npos);
+  }
+}
+
+TEST(MeshIo, PaperPumpSimpleIsClosedByHoleFilling) {
+  const auto path = test::shared_object("pump_simple.stl");
+  GLAB_REQUIRE_SHARED(path);
+  const LoadedMesh m = load_mesh_file(path);
+  EXPECT_EQ(m.report.open_edges_found, 34u);
+  EXPECT_TRUE(m.report.closed);
+  // The caps add little: the volume is bounded by the part's box and close to the full pump's.
+  const double v = signed_volume(m.mesh) * 1e6;
+  EXPECT_GT(v, 100.0);
+  EXPECT_LT(v, 0.1335 * 0.0952 * 0.0551 * 1e6);
+}
+
+}  // namespace
+}  // namespace glab

@@ -1,0 +1,106 @@
+// The executable end to end: exit codes, one-line errors, JSON output, STL export.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../test_support.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/mesh_io.hpp"
+
+namespace glab {
+namespace {
+
+struct CommandResult {
+  int status = -1;
+  std::string out, err;
+};
+
+CommandResult run_gripperlab(const std::string& args) {
+  static int calls = 0;  // each run writes its output beside, not into, the test's own directory
+  const auto dir = std::filesystem::temp_directory_path() / ("gripperlab-cli-run-" + std::to_string(++calls));
+  std::filesystem::create_directories(dir);
+  const std::string cmd = std::string(GRIPPERLAB_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
+                          (dir / "err").string();
+  CommandResult r;
+  const int raw = std::system(cmd.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  return r;
+}
+
+TEST(Cli, FingerJsonHasTheDocumentedFields) {
+  const CommandResult r = run_gripperlab("finger --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"volume_cm3", "max_stress_pa", "V", "zeta", "valid"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_NEAR(j["volume_cm3"].get<double>(), 50.0, 1e-9);
+}
+
+TEST(Cli, ExportedPairReimportsWithTheSameVolume) {
+  const auto dir = test::temp_dir();
+  const CommandResult r = run_gripperlab("finger --set cut_depth=0.015 --set cut_angle=75 --json --export " + (dir / "f").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double v = nlohmann::json::parse(r.out)["volume_cm3"].get<double>();
+  for (const char* side : {"left", "right"}) {
+    const LoadedMesh m = load_mesh_file(dir / ("f-" + std::string(side) + ".stl"));
+    EXPECT_TRUE(m.report.closed) << side;
+    EXPECT_NEAR(signed_volume(m.mesh) * 1e6 / v, 1.0, 1e-5) << side;
+  }
+}
+
+TEST(Cli, BadInputIsOneLineOnStderrAndNonZeroExit) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "bad.yaml") << "length: 0.1\ncut_dpeth: 0.01\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"finger --set tcp_offset=0.2", "tcp_offset = 0.2 m is not less than length"},
+      {"finger --set nonsense=1", "unknown parameter 'nonsense'"},
+      {"finger --design " + (dir / "bad.yaml").string(), "bad.yaml:2: unknown key 'cut_dpeth'"},
+      {"mesh-info /nonexistent/part.stl", "/nonexistent/part.stl: no such file"},
+      {"mesh-info rotorcap --unit feet", "--unit 'feet'"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CommandResult r = run_gripperlab(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << " -> " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_NE(run_gripperlab("finger --bogus").status, 0);
+  EXPECT_NE(run_gripperlab("").status, 0);
+  EXPECT_EQ(run_gripperlab("finger --help").status, 0);
+  EXPECT_EQ(run_gripperlab("mesh-info --help").status, 0);
+}
+
+TEST(Cli, InvalidDesignWithJsonSaysValidFalse) {
+  const CommandResult r = run_gripperlab("finger --set cut_depth=0.03 --json");
+  EXPECT_EQ(r.status, 2);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["valid"].get<bool>());
+  EXPECT_NE(j["error"].get<std::string>().find("cut_depth"), std::string::npos);
+}
+
+TEST(Cli, MeshInfoReportsBuiltinAndPaperMeshes) {
+  const CommandResult r = run_gripperlab("mesh-info rotorcap --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["closed"].get<bool>());
+  EXPECT_NEAR(j["volume_cm3"].get<double>(), 91.19, 0.01);
+  const auto pump = test::shared_object("pump.stl");
+  GLAB_REQUIRE_SHARED(pump);
+  const CommandResult p = run_gripperlab("mesh-info " + pump.string());
+  EXPECT_EQ(p.status, 0);
+  EXPECT_NE(p.err.find("warning: " + pump.string() + ": mesh is not watertight: 402 open edges"), std::string::npos)
+      << p.err;
+}
+
+}  // namespace
+}  // namespace glab

@@ -1,0 +1,33 @@
+// Helpers shared by the tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace glab::test {
+
+// ../shared/objects/NAME, or an empty path (and the test skips, saying so) when the folder is absent.
+inline std::filesystem::path shared_object(const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(GRIPPERLAB_SHARED_DIR) / "objects" / name;
+  return std::filesystem::exists(p) ? p : std::filesystem::path();
+}
+#define GLAB_REQUIRE_SHARED(path)                                                                              \
+  do {                                                                                                         \
+    if ((path).empty()) {                                                                                      \
+      GTEST_SKIP() << "needs the shared/ folder beside the checkout (" GRIPPERLAB_SHARED_DIR "), which is absent"; \
+    }                                                                                                          \
+  } while (false)
+
+// A fresh temporary directory per test.
+inline std::filesystem::path temp_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::temp_directory_path() /
+             ("gripperlab-" + std::string(info->test_suite_name()) + "-" + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace glab::test
