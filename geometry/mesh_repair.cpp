@@ -275,10 +275,12 @@ void fill_holes(TriangleMesh& mesh, RepairReport& report) {
     if (used.count(edge_key(a0, b0))) continue;
     // The hole is traversed opposite to the faces around it, so caps come out oriented like their neighbours.
     std::vector<int> loop;
+    std::vector<std::uint64_t> walked;
     bool closed_loop = false;
     int a = a0, b = b0;
     for (std::size_t guard = 0; guard <= open.size(); ++guard) {
       if (!used.insert(edge_key(a, b)).second) break;
+      walked.push_back(edge_key(a, b));
       loop.push_back(b);
       const auto nxt = next_open(a, b);
       if (!nxt) break;
@@ -287,6 +289,36 @@ void fill_holes(TriangleMesh& mesh, RepairReport& report) {
         break;
       }
       std::tie(a, b) = *nxt;
+    }
+    if (!closed_loop) {
+      // Release the edges: the plain walk below may still close this hole.
+      for (auto k : walked) used.erase(k);
+      continue;
+    }
+    for (auto& simple : split_at_repeated_vertices(std::move(loop)))
+      if (simple.size() >= 3) loops.push_back(std::move(simple));
+  }
+  // Holes the fan walk could not follow (it stops at non-manifold corners): chain the open edges left over, taking
+  // any unused one at each vertex. The boundary graph is balanced (in = out at every vertex), so chains close.
+  std::multimap<int, int> leftover;  // hole edge b -> a for each unused open half-edge a -> b
+  for (auto [a, b] : open)
+    if (!used.count(edge_key(a, b))) leftover.emplace(b, a);
+  while (!leftover.empty()) {
+    auto it = leftover.begin();
+    const int start = it->first;
+    std::vector<int> loop = {start};
+    int cur = it->second;
+    leftover.erase(it);
+    bool closed_loop = true;
+    while (cur != start) {
+      loop.push_back(cur);
+      auto nit = leftover.find(cur);
+      if (nit == leftover.end()) {
+        closed_loop = false;
+        break;
+      }
+      cur = nit->second;
+      leftover.erase(nit);
     }
     if (!closed_loop) continue;
     for (auto& simple : split_at_repeated_vertices(std::move(loop)))
