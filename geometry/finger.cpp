@@ -286,7 +286,7 @@ TriangleMesh make_finger_mesh(const FingerDesign& d, const FingerMeshOptions& op
   weld_only.weld_tolerance = 1e-9;
   weld_only.fill_holes = false;
   TriangleMesh mesh = repair_mesh(std::move(raw), weld_only, report);
-  GLAB_ASSERT(report.closed);
+  GLAB_ASSERT(report.manifold);
   GLAB_ASSERT(report.faces_reoriented == 0 && report.shells_turned_outward == 0 && report.shells == 1);
   GLAB_ASSERT(report.tjunctions_split == 0);
   return mesh;

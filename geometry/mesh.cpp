@@ -65,6 +65,7 @@ EdgeCounts count_edges(const TriangleMesh& mesh) {
   counts.edges = edges.size();
   for (const auto& [key, uses] : edges) {
     const int total = uses.forward + uses.backward;
+    if (uses.forward != uses.backward) ++counts.unbalanced_edges;
     if (total == 1) ++counts.boundary_edges;
     else if (total > 2) ++counts.nonmanifold_edges;
     else if (uses.forward != 1) ++counts.misoriented_edges;

@@ -31,13 +31,16 @@ TriangleMesh transformed(const TriangleMesh& mesh_A, const Eigen::Affine3d& X_BA
 
 // Edge topology of a mesh, by vertex index.
 struct EdgeCounts {
-  std::size_t edges = 0;             // distinct undirected edges
-  std::size_t boundary_edges = 0;    // used by one face (an open edge)
-  std::size_t nonmanifold_edges = 0; // used by more than two faces
-  std::size_t misoriented_edges = 0; // used by two faces that traverse it in the same direction
-  bool closed_manifold() const {
-    return boundary_edges == 0 && nonmanifold_edges == 0 && misoriented_edges == 0;
-  }
+  std::size_t edges = 0;              // distinct undirected edges
+  std::size_t boundary_edges = 0;     // used by one face (an open edge)
+  std::size_t nonmanifold_edges = 0;  // used by more than two faces
+  std::size_t misoriented_edges = 0;  // used by two faces that traverse it in the same direction
+  std::size_t unbalanced_edges = 0;   // traversed more often one way than the other (includes boundary edges)
+  // Watertight: every edge is traversed as often in each direction, so the surface bounds a solid and the
+  // divergence theorem (volume, inertia) is exact. Parts touching along an edge (four faces on it) are watertight
+  // but not a 2-manifold.
+  bool watertight() const { return unbalanced_edges == 0 && edges > 0; }
+  bool closed_manifold() const { return watertight() && nonmanifold_edges == 0; }
 };
 EdgeCounts count_edges(const TriangleMesh& mesh);
 

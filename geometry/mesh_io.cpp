@@ -77,7 +77,8 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
     loaded.report.input_vertices = mesh.vertices.size();
     loaded.report.input_triangles = mesh.faces.size();
     loaded.report.final_edges = count_edges(mesh);
-    loaded.report.closed = loaded.report.final_edges.closed_manifold();
+    loaded.report.closed = loaded.report.final_edges.watertight();
+    loaded.report.manifold = loaded.report.final_edges.closed_manifold();
     loaded.mesh = std::move(mesh);
   }
   const double extent = loaded.mesh.bounding_box().sizes().maxCoeff();

@@ -450,7 +450,8 @@ TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, Repair
   drop_unused_vertices(mesh);
   orient(mesh, report, true);
   report.final_edges = count_edges(mesh);
-  report.closed = report.final_edges.closed_manifold() && !mesh.faces.empty();
+  report.closed = report.final_edges.watertight();
+  report.manifold = report.final_edges.closed_manifold();
 
   auto act = [&](std::size_t n, const std::string& what) {
     if (n) report.actions.push_back(std::to_string(n) + " " + what);
@@ -473,9 +474,12 @@ TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, Repair
   if (!report.closed)
     report.warnings.push_back("mesh is still not closed after repair (" +
                               std::to_string(report.final_edges.boundary_edges) + " open, " +
-                              std::to_string(report.final_edges.nonmanifold_edges) + " non-manifold, " +
-                              std::to_string(report.final_edges.misoriented_edges) +
-                              " misoriented edges): volume and inertia are approximate and it cannot be simulated");
+                              std::to_string(report.final_edges.unbalanced_edges) +
+                              " unbalanced edges): volume and inertia are approximate and it cannot be simulated");
+  else if (!report.manifold)
+    report.warnings.push_back(std::to_string(report.final_edges.nonmanifold_edges) +
+                              " edges are shared by more than two faces (parts touching along an edge): the surface "
+                              "is watertight and its volume exact, but it is not a 2-manifold");
   return mesh;
 }
 

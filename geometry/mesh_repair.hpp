@@ -7,7 +7,7 @@
 //     around the loop's centroid when the projected loop is not simple;
 //  5. orient faces consistently across shared edges, then turn each connected shell outward (a shell nested inside
 //     an odd number of others is a cavity and is turned inward), so an inside-out file is never simulated inside out.
-// What is found and done is reported; a mesh that is still not closed keeps a warning and `closed == false`.
+// What is found and done is reported; a mesh that is still not watertight keeps a warning and `closed == false`.
 #pragma once
 
 #include <cstddef>
@@ -39,7 +39,8 @@ struct RepairReport {
   std::size_t shells = 0;
   std::size_t shells_turned_outward = 0;  // whole shells that were inside out
   EdgeCounts final_edges;
-  bool closed = false;  // closed, manifold and consistently oriented after repair
+  bool closed = false;    // watertight after repair: volume and inertia exact (see EdgeCounts::watertight)
+  bool manifold = false;  // and a 2-manifold (every edge shared by exactly two faces)
 
   std::vector<std::string> actions;   // one line per repair done
   std::vector<std::string> warnings;  // one line per problem a user should know of

@@ -66,9 +66,10 @@ ResolvedObject resolve_object(const std::string& name_or_path, const LoadOptions
     out.report.input_vertices = out.mesh.vertices.size();
     out.report.input_triangles = out.mesh.faces.size();
     out.report.final_edges = count_edges(out.mesh);
-    out.report.closed = out.report.final_edges.closed_manifold();
+    out.report.closed = out.report.final_edges.watertight();
+    out.report.manifold = out.report.final_edges.closed_manifold();
     out.report.shells = 1;
-    GLAB_ASSERT(out.report.closed);
+    GLAB_ASSERT(out.report.manifold);
     return out;
   }
   const bool looks_like_path = name_or_path.find('/') != std::string::npos || name_or_path.find('.') != std::string::npos;

@@ -22,7 +22,8 @@ gripperlab_test(geometry_tests
   geometry/mesh_io_test.cpp
   geometry/objects_test.cpp
   geometry/finger_test.cpp
-  geometry/feasibility_test.cpp)
+  geometry/feasibility_test.cpp
+  geometry/detail/polygon_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests

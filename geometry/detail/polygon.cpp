@@ -51,19 +51,12 @@ std::optional<std::vector<std::array<int, 3>>> triangulate_polygon(const std::ve
       remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(i));
       clipped = true;
     }
-    if (!clipped) {
-      // Only collinear corners left means a zero-area remainder, which needs no triangles.
-      bool all_collinear = true;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (cross(polygon[remaining[(i + n - 1) % n]], polygon[remaining[i]], polygon[remaining[(i + 1) % n]]) != 0)
-          all_collinear = false;
-      }
-      if (all_collinear) return triangles;
-      return std::nullopt;
-    }
+    if (!clipped) return std::nullopt;
   }
-  if (remaining.size() == 3 && cross(polygon[remaining[0]], polygon[remaining[1]], polygon[remaining[2]]) > 0)
-    triangles.push_back({remaining[0], remaining[1], remaining[2]});
+  // The last three must make a proper triangle too: a skipped remainder would leave its edges uncovered.
+  if (remaining.size() < 3 || cross(polygon[remaining[0]], polygon[remaining[1]], polygon[remaining[2]]) <= 0)
+    return std::nullopt;
+  triangles.push_back({remaining[0], remaining[1], remaining[2]});
   return triangles;
 }
 

@@ -9,7 +9,8 @@
 namespace glab::detail {
 
 // Triangulates a simple polygon given counter-clockwise; returns index triples into `polygon`, each
-// counter-clockwise. Returns nullopt when no ear can be found (self-intersecting input), so the caller can fall back.
+// counter-clockwise, covering every edge. Returns nullopt when that is impossible (self-intersecting, collinear or
+// clockwise input), so the caller can fall back.
 std::optional<std::vector<std::array<int, 3>>> triangulate_polygon(const std::vector<Eigen::Vector2d>& polygon);
 
 // Twice the signed area (positive for counter-clockwise).

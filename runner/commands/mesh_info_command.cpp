@@ -34,6 +34,7 @@ void run(const MeshInfoArgs& args) {
     j["bbox_min_m"] = {box.min().x(), box.min().y(), box.min().z()};
     j["bbox_max_m"] = {box.max().x(), box.max().y(), box.max().z()};
     j["closed"] = r.closed;
+    j["manifold"] = r.manifold;
     j["volume_cm3"] = mp.volume * 1e6;
     j["volume_exact"] = r.closed;
     j["area_cm2"] = obj.mesh.surface_area() * 1e4;
@@ -51,7 +52,7 @@ void run(const MeshInfoArgs& args) {
                 r.input_triangles, obj.mesh.vertices.size(), r.shells);
     std::printf("bounding    %.2f x %.2f x %.2f mm, from (%.2f, %.2f, %.2f) mm\n", size.x() * 1e3, size.y() * 1e3,
                 size.z() * 1e3, box.min().x() * 1e3, box.min().y() * 1e3, box.min().z() * 1e3);
-    std::printf("closed      %s\n", r.closed ? "yes" : "no");
+    std::printf("closed      %s\n", !r.closed ? "no" : r.manifold ? "yes" : "yes (watertight, not a 2-manifold)");
     std::printf("volume      %.3f cm^3%s\n", mp.volume * 1e6, r.closed ? "" : " (approximate: the mesh is open)");
     std::printf("centroid    (%.3f, %.3f, %.3f) mm\n", mp.centroid.x() * 1e3, mp.centroid.y() * 1e3,
                 mp.centroid.z() * 1e3);

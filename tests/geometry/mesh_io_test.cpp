@@ -153,7 +153,7 @@ TEST(MeshIo, UnknownUnitIsRejected) {
   EXPECT_NE(error_of([] { unit_scale_from_name("furlong", "--unit"); }).find("--unit 'furlong'"), std::string::npos);
 }
 
-TEST(MeshIo, PaperPumpLoadsWithWarningsAndNoCrash) {
+TEST(MeshIo, PaperPumpIsRepairedWatertight) {
   const auto path = test::shared_object("pump.stl");
   GLAB_REQUIRE_SHARED(path);
   const LoadedMesh m = load_mesh_file(path);
@@ -162,15 +162,18 @@ TEST(MeshIo, PaperPumpLoadsWithWarningsAndNoCrash) {
   EXPECT_EQ(m.report.nonmanifold_edges_found, 3u);
   ASSERT_FALSE(m.report.warnings.empty());
   EXPECT_NE(m.report.warnings[0].find("not watertight"), std::string::npos);
-  EXPECT_GT(m.report.holes_filled, 30u);
-  // Bounding box of the original: 133.5 x 95.2 x 54.7 mm.
+  EXPECT_TRUE(m.report.closed);
+  EXPECT_EQ(m.report.final_edges.boundary_edges, 0u);
+  // Bounding box of the original: 133.5 x 95.2 x 54.7 mm; the caps stay inside it.
   const Eigen::Vector3d size = m.mesh.bounding_box().sizes() * 1e3;
   EXPECT_NEAR(size.x(), 133.5, 0.1);
   EXPECT_NEAR(size.y(), 95.2, 0.1);
   EXPECT_NEAR(size.z(), 54.7, 0.1);
-  if (!m.report.closed) {
-    EXPECT_NE(m.report.warnings.back().find("approximate"), std::string::npos);
-  }
+  // An independent expectation: pump_simple.stl is a separate, coarser mesh of the same part. The repaired volumes
+  // agree within 2 % (measured: 146.06 vs 147.77 cm^3).
+  const auto simple_path = test::shared_object("pump_simple.stl");
+  const LoadedMesh simple = load_mesh_file(simple_path);
+  EXPECT_NEAR(signed_volume(m.mesh) / signed_volume(simple.mesh), 1.0, 0.02);
 }
 
 TEST(MeshIo, PaperPumpSimpleIsClosedByHoleFilling) {
@@ -179,7 +182,7 @@ TEST(MeshIo, PaperPumpSimpleIsClosedByHoleFilling) {
   const LoadedMesh m = load_mesh_file(path);
   EXPECT_EQ(m.report.open_edges_found, 34u);
   EXPECT_TRUE(m.report.closed);
-  // The caps add little: the volume is bounded by the part's box and close to the full pump's.
+  EXPECT_TRUE(m.report.manifold);
   const double v = signed_volume(m.mesh) * 1e6;
   EXPECT_GT(v, 100.0);
   EXPECT_LT(v, 0.1335 * 0.0952 * 0.0551 * 1e6);

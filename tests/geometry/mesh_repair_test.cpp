@@ -99,6 +99,21 @@ TEST(MeshRepair, ZeroAreaAndDuplicateFacesAreDropped) {
   EXPECT_NEAR(signed_volume(m), 1.0, 1e-12);
 }
 
+TEST(MeshRepair, PartsTouchingAlongAnEdgeAreWatertightButNotManifold) {
+  TriangleMesh two = make_box({1, 1, 1});
+  Eigen::Affine3d X = Eigen::Affine3d::Identity();
+  X.translation() << 1, 1, 0;  // the second cube shares one vertical edge with the first
+  two.append(transformed(make_box({1, 1, 1}), X));
+  RepairReport r;
+  const TriangleMesh m = repair_mesh(two, {}, r);
+  EXPECT_EQ(r.final_edges.nonmanifold_edges, 1u);
+  EXPECT_TRUE(r.closed);
+  EXPECT_FALSE(r.manifold);
+  EXPECT_NEAR(signed_volume(m), 2.0, 1e-12);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.back().find("not a 2-manifold"), std::string::npos);
+}
+
 TEST(MeshRepair, TJunctionCrackIsSplitClosed) {
   // Two unit squares side by side on top of a 2 x 1 x 1 box, where the other side meshes the long edge in one piece:
   // the middle top vertex lies on the bottom-side edge of its neighbour's triangle.
