@@ -8,7 +8,12 @@ add_library(geometry
   objects.cpp
   finger.cpp
   feasibility.cpp
+  ray_caster.cpp
+  collision.cpp
+  convex_hull.cpp
+  stable_pose.cpp
+  scene.cpp
   detail/polygon.cpp
   detail/arrangement.cpp)
 target_include_directories(geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp gripperlab_warnings)
+target_link_libraries(geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp embree fcl Qhull::qhull_r gripperlab_warnings)

@@ -3,6 +3,8 @@
 add_library(runner
   cli.cpp
   design_io.cpp
+  context_io.cpp
+  commands/plan_command.cpp
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
 target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})

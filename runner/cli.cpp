@@ -5,8 +5,21 @@
 
 #include "geometry/errors.hpp"
 #include "runner/commands/commands.hpp"
+#include "runner/design_io.hpp"
 
 namespace glab {
+
+void add_design_options(CLI::App& cmd, DesignArgs& args) {
+  cmd.add_option("--design", args.file, "Design YAML (lengths in m, angles in degrees, force in N)");
+  cmd.add_option("--set", args.overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)");
+}
+
+FingerDesign resolve_design(const DesignArgs& args) {
+  FingerDesign design = args.file.empty() ? FingerDesign{} : load_design_file(args.file);
+  for (const auto& o : args.overrides) apply_override(design, o);
+  validate(design);
+  return design;
+}
 
 void print_mesh_warnings(const std::string& source, const RepairReport& report) {
   for (const auto& w : report.warnings) std::cerr << "warning: " << source << ": " << w << "\n";
@@ -19,6 +32,7 @@ int run_cli(int argc, char** argv) {
   app.set_version_flag("--version", "gripperlab 0.1.0");
   add_finger_command(app);
   add_mesh_info_command(app);
+  add_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

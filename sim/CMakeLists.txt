@@ -1,4 +1,9 @@
-# sim: dynamic grasp simulation on Simbody (paper Section 3.2). Its sources arrive with the simulation issue; until
-# then it is an interface target that pins its dependencies, so the build already proves they are found.
-add_library(sim INTERFACE)
-target_link_libraries(sim INTERFACE geometry SimTKsimbody SimTKmath SimTKcommon fcl)
+# sim: grasp planning (paper Section 3.1) and, with the simulation issue, dynamic grasp simulation on Simbody
+# (Section 3.2). It uses geometry; runner drives it.
+add_library(sim
+  grasp_filter.cpp
+  grasp_planner.cpp)
+target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim PUBLIC geometry SimTKsimbody SimTKmath SimTKcommon PRIVATE gripperlab_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(sim PRIVATE Threads::Threads)

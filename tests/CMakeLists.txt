@@ -23,10 +23,25 @@ gripperlab_test(geometry_tests
   geometry/objects_test.cpp
   geometry/finger_test.cpp
   geometry/feasibility_test.cpp
+  geometry/ray_caster_test.cpp
+  geometry/collision_test.cpp
+  geometry/convex_hull_test.cpp
+  geometry/stable_pose_test.cpp
+  geometry/scene_test.cpp
   geometry/detail/polygon_test.cpp)
+
+set(GRIPPERLAB_TEST_LIBS sim)
+gripperlab_test(sim_tests
+  sim/grasp_filter_test.cpp
+  sim/grasp_planner_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
   runner/design_io_test.cpp
+  runner/context_io_test.cpp
   runner/cli_test.cpp)
 add_dependencies(runner_tests gripperlab)
+
+# Benchmarks: programs that print their figures (never timed tests). Built with the tests, run by hand.
+add_executable(planning_bench bench/planning_bench.cpp)
+target_link_libraries(planning_bench PRIVATE sim gripperlab_warnings)

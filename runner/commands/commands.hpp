@@ -4,12 +4,24 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include <vector>
+
+#include "geometry/finger.hpp"
 #include "geometry/mesh_repair.hpp"
 
 namespace glab {
 
 void add_finger_command(CLI::App& app);
 void add_mesh_info_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
+
+// --design FILE and --set NAME=VALUE, shared by every command that takes a finger design.
+struct DesignArgs {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+void add_design_options(CLI::App& cmd, DesignArgs& args);
+FingerDesign resolve_design(const DesignArgs& args);  // validated
 
 // Prints "warning: SOURCE: ..." lines for a repair report, on stderr.
 void print_mesh_warnings(const std::string& source, const RepairReport& report);

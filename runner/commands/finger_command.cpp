@@ -15,8 +15,7 @@ namespace glab {
 namespace {
 
 struct FingerArgs {
-  std::string design_file;
-  std::vector<std::string> overrides;
+  DesignArgs design;
   std::string export_prefix;
   bool json = false;
   double volume_limit_cm3 = FeasibilityLimits{}.max_volume * 1e6;
@@ -35,8 +34,8 @@ const char* unit_label(ParameterUnit u) {
 }
 
 void run(const FingerArgs& args) {
-  FingerDesign design = args.design_file.empty() ? FingerDesign{} : load_design_file(args.design_file);
-  for (const auto& o : args.overrides) apply_override(design, o);
+  FingerDesign design = args.design.file.empty() ? FingerDesign{} : load_design_file(args.design.file);
+  for (const auto& o : args.design.overrides) apply_override(design, o);
   FingerMeshOptions mesh_options;
   mesh_options.face_resolution = args.resolution;
   FeasibilityLimits limits;
@@ -97,8 +96,7 @@ void add_finger_command(CLI::App& app) {
   auto args = std::make_shared<FingerArgs>();
   CLI::App* cmd = app.add_subcommand("finger", "Generate a finger from its 12 parameters; print its volume, stress, "
                                                "V and zeta; optionally export the pair as STL.");
-  cmd->add_option("--design", args->design_file, "Design YAML (lengths in m, angles in degrees, force in N)");
-  cmd->add_option("--set", args->overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)");
+  add_design_options(*cmd, args->design);
   cmd->add_option("--export", args->export_prefix,
                   "Write PREFIX-left.stl and PREFIX-right.stl: the pair in the gripper frame, fully open");
   cmd->add_flag("--json", args->json, "Print one JSON object instead of text");

@@ -67,6 +67,8 @@ TEST(Cli, BadInputIsOneLineOnStderrAndNonZeroExit) {
       {"finger --design " + (dir / "bad.yaml").string(), "bad.yaml:2: unknown key 'cut_dpeth'"},
       {"mesh-info /nonexistent/part.stl", "/nonexistent/part.stl: no such file"},
       {"mesh-info rotorcap --unit feet", "--unit 'feet'"},
+      {"plan --object rotorcap --task sideways", "task 'sideways' is not built in"},
+      {"plan --object rotorcap --scene kitchen", "scene 'kitchen' is not built in"},
   };
   for (const auto& [args, expected] : cases) {
     const CommandResult r = run_gripperlab(args);
@@ -78,6 +80,30 @@ TEST(Cli, BadInputIsOneLineOnStderrAndNonZeroExit) {
   EXPECT_NE(run_gripperlab("").status, 0);
   EXPECT_EQ(run_gripperlab("finger --help").status, 0);
   EXPECT_EQ(run_gripperlab("mesh-info --help").status, 0);
+}
+
+TEST(Cli, PlanWritesTheFilteredSetsAsJson) {
+  const auto dir = test::temp_dir();
+  const CommandResult r =
+      run_gripperlab("plan --object box --task top -n 30 --seed 7 --json --out " + (dir / "g.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["filtered_targets"].get<int>(), 30);
+  std::ifstream in(dir / "g.json");
+  const auto grasps = nlohmann::json::parse(in);
+  ASSERT_EQ(grasps["filtered_targets"].size(), 30u);
+  const auto& t = grasps["filtered_targets"][0];
+  EXPECT_EQ(t["quaternion_wxyz"].size(), 4u);
+  EXPECT_EQ(t["contacts"].size(), 2u);
+  EXPECT_EQ(t["status"], "target");
+  EXPECT_EQ(grasps["filtered_samples"].size(), stats["filtered_samples"].get<std::size_t>());
+}
+
+TEST(Cli, PlanThatCannotGraspSaysWhy) {
+  const CommandResult r = run_gripperlab("plan --object box --set stroke=0.01 -n 10");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.err.find("only 0 of 10 targets"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("too_wide"), std::string::npos) << r.err;
 }
 
 TEST(Cli, InvalidDesignWithJsonSaysValidFalse) {

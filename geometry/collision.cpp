@@ -1,0 +1,47 @@
+#include "geometry/collision.hpp"
+
+#include <fcl/fcl.h>
+
+namespace glab {
+
+struct CollisionShape::Impl {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+};
+
+CollisionShape::CollisionShape(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+CollisionShape::~CollisionShape() = default;
+CollisionShape::CollisionShape(CollisionShape&&) noexcept = default;
+CollisionShape& CollisionShape::operator=(CollisionShape&&) noexcept = default;
+
+CollisionShape CollisionShape::from_mesh(const TriangleMesh& mesh) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.faces.size());
+  for (const auto& f : mesh.faces)
+    tris.emplace_back(static_cast<std::size_t>(f[0]), static_cast<std::size_t>(f[1]), static_cast<std::size_t>(f[2]));
+  model->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
+  model->addSubModel(points, tris);
+  model->endModel();
+  auto impl = std::make_unique<Impl>();
+  impl->geometry = model;
+  return CollisionShape(std::move(impl));
+}
+
+CollisionShape CollisionShape::box(const Eigen::Vector3d& size) {
+  auto impl = std::make_unique<Impl>();
+  impl->geometry = std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z());
+  return CollisionShape(std::move(impl));
+}
+
+bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
+             const Eigen::Isometry3d& X_WB) {
+  fcl::CollisionObjectd oa(a.impl().geometry, fcl::Transform3d(X_WA.matrix()));
+  fcl::CollisionObjectd ob(b.impl().geometry, fcl::Transform3d(X_WB.matrix()));
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&oa, &ob, request, result);
+  return result.isCollision();
+}
+
+}  // namespace glab

@@ -1,0 +1,90 @@
+// Task context (paper Section 5.1.1): the scene around the object, the gripper, and the task.
+//
+// World frame W: z up, the table's top at z = 0. Object frame O: the mesh's own coordinates. Gripper frame G: the TCP
+// frame of finger.hpp (z along the approach).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/finger.hpp"
+#include "geometry/mesh.hpp"
+
+namespace glab {
+
+struct SceneObject {
+  std::string name;                         // built-in name or file path
+  std::shared_ptr<const TriangleMesh> mesh; // in O
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  double mass = 0.1;  // kg (the paper's objects are 0.1 kg)
+};
+
+struct FixedBox {
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // box centre
+};
+
+// Coulomb coefficients per pair of surfaces; defaults are the paper's measurements (Section 5.5), the
+// object-object value the original implementation's plastic-plastic one.
+struct Friction {
+  double finger_object = 0.11;
+  double object_table = 0.26;
+  double object_object = 0.4;
+};
+
+struct Scene {
+  std::string name;
+  FixedBox table;                        // fixed; its top face at z = 0
+  SceneObject target;
+  std::vector<SceneObject> neighbours;   // movable workpieces: interference, not verification
+  std::vector<FixedBox> obstacles;       // fixed: verification and collision
+  Friction friction;
+};
+
+// The off-the-shelf gripper: a box base behind the fingers (the original default: 0.15 x 0.1 x 0.05 m, x along the
+// finger motion) and the finger design.
+struct Gripper {
+  Eigen::Vector3d base_size = Eigen::Vector3d(0.15, 0.1, 0.05);
+  double base_mass = 1.0;  // kg
+  FingerDesign design;
+  // The base box's centre in G: behind the fingers' base along -z.
+  Eigen::Isometry3d X_GBase() const;
+};
+
+// The task: where the gripper may approach from, and the pose uncertainty robustness is measured under.
+struct Task {
+  enum class Approach { all, top, side, cone };
+  std::string name = "all";
+  Approach approach = Approach::all;
+  Eigen::Vector3d cone_axis_W = -Eigen::Vector3d::UnitZ();  // for `cone`: the approach direction (towards the object)
+  double cone_half_angle = 0.7853981633974483;            // rad; `top` and `side` use 45 deg
+  // Pose uncertainty (the original's later choice: uniform, +-10 mm and +-15 deg; gaussian takes them as sigmas).
+  enum class Distribution { uniform, gaussian };
+  Distribution distribution = Distribution::uniform;
+  double position_spread = 0.01;                // m
+  double angle_spread = 0.2617993877991494;     // rad
+  double interference_limit = 10.0;             // eq. 4 sum above which a success counts as interference
+
+  // Whether a grasp approaching along `approach_W` (the TCP z axis in W) is allowed.
+  bool allows(const Eigen::Vector3d& approach_W) const;
+};
+
+Task builtin_task(const std::string& name);  // "all", "top", "side"; throws InputError otherwise
+
+// Built-in scenes, laid out around `object` (its mesh in O):
+//  rotor  the paper's rotor scene: table 0.5 x 0.2 x 0.02 m, the object standing as modelled (its lowest point on
+//         the table, centred), two copies of it as neighbours at x = +-0.05 m;
+//  belt   the paper's pump (belt) scene: the object in its most stable resting pose, copies at x = +-0.125 m;
+//  table  the object in its most stable resting pose, alone.
+// "auto" is rotor for the rotorcap and table otherwise.
+Scene builtin_scene(const std::string& name, const SceneObject& object);
+std::vector<std::string> builtin_scene_names();
+
+// The object as modelled, translated so its lowest point is on z = 0 and its bounding box centred over the origin.
+Eigen::Isometry3d standing_pose(const TriangleMesh& mesh_O);
+// The most stable resting pose (lowest centre of mass on a convex-hull facet).
+Eigen::Isometry3d stable_resting_pose(const TriangleMesh& mesh_O);
+
+}  // namespace glab

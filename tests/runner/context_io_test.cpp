@@ -1,0 +1,99 @@
+#include "runner/context_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "geometry/errors.hpp"
+#include "geometry/objects.hpp"
+
+namespace glab {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+SceneObject box() {
+  SceneObject o;
+  o.name = "box";
+  o.mesh = std::make_shared<const TriangleMesh>(resolve_object("box").mesh);
+  return o;
+}
+
+template <typename Fn>
+std::string error_of(Fn&& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ContextIo, TaskFileWithACone) {
+  const Task t = parse_task_yaml(
+      "name: slanted\napproach: {axis: [1, 0, -1], half_angle: 20}\nuncertainty: {distribution: gaussian, position: "
+      "0.003, angle: 8}\ninterference_limit: 1\n",
+      "t.yaml");
+  EXPECT_EQ(t.name, "slanted");
+  EXPECT_EQ(t.approach, Task::Approach::cone);
+  EXPECT_NEAR(t.cone_half_angle, 20 * kDeg, 1e-15);
+  EXPECT_EQ(t.distribution, Task::Distribution::gaussian);
+  EXPECT_NEAR(t.angle_spread, 8 * kDeg, 1e-15);
+  EXPECT_DOUBLE_EQ(t.interference_limit, 1);
+  EXPECT_TRUE(t.allows(Eigen::Vector3d(1, 0, -1)));
+  EXPECT_FALSE(t.allows(Eigen::Vector3d(0, 0, -1)));
+}
+
+TEST(ContextIo, BadTaskFilesNameLineKeyAndRule) {
+  EXPECT_NE(error_of([] { parse_task_yaml("approach: side\napprach: top\n", "t.yaml"); })
+                .find("t.yaml:2: unknown key 'apprach' in the task"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_task_yaml("approach: sideways\n", "t.yaml"); }).find("t.yaml:1: approach 'sideways'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_task_yaml("uncertainty: {distribution: cauchy}\n", "t.yaml"); }).find("cauchy"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_task_yaml("approach_tolerance: 200\n", "t.yaml"); }).find("out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { load_task("sideways"); }).find("rule: all, top, side"), std::string::npos);
+  EXPECT_NE(error_of([] { load_task("/nonexistent/task.yaml"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(ContextIo, SceneFileWithNeighboursObstaclesAndFriction) {
+  const Scene s = parse_scene_yaml(
+      "name: cell\ntable: {size: [0.4, 0.3, 0.02]}\ntarget: {pose: standing, mass: 0.2}\n"
+      "neighbours:\n  - {offset: [0.06, 0, 0]}\n  - {object: cylinder, pose: {position: [0, 0.1, 0]}}\n"
+      "obstacles:\n  - {size: [0.1, 0.02, 0.1], position: [0, -0.06, 0.05], rpy: [0, 0, 90]}\n"
+      "friction: {finger_object: 0.3}\n",
+      "s.yaml", box());
+  EXPECT_EQ(s.name, "cell");
+  EXPECT_NEAR(s.table.X_WB.translation().z(), -0.01, 1e-15);
+  EXPECT_NEAR(s.target.mass, 0.2, 0);
+  EXPECT_NEAR(s.target.mesh->bounding_box().min().z() + s.target.X_WO.translation().z(), 0, 1e-12);  // standing
+  ASSERT_EQ(s.neighbours.size(), 2u);
+  EXPECT_NEAR(s.neighbours[0].X_WO.translation().x() - s.target.X_WO.translation().x(), 0.06, 1e-12);
+  EXPECT_EQ(s.neighbours[1].name, "cylinder");
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_NEAR((s.obstacles[0].X_WB.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0, 1e-12);
+  EXPECT_NEAR(s.friction.finger_object, 0.3, 0);
+  EXPECT_NEAR(s.friction.object_table, 0.26, 0);  // the default kept
+}
+
+TEST(ContextIo, BadSceneFilesNameLineKeyAndRule) {
+  EXPECT_NE(error_of([&] { parse_scene_yaml("tabel: {}\n", "s.yaml", box()); }).find("s.yaml:1: unknown key 'tabel'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_scene_yaml("table: {size: [1, 2]}\n", "s.yaml", box()); }).find("list of 3 numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_scene_yaml("friction: {finger_object: -1}\n", "s.yaml", box()); })
+                .find("'finger_object' = -1 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_scene_yaml("target: {pose: floating}\n", "s.yaml", box()); }).find("floating"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_scene_yaml("neighbours: [{object: nothing}]\n", "s.yaml", box()); })
+                .find("'nothing'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_scene_yaml("name: [\n", "s.yaml", box()); }).find("malformed YAML"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace glab
