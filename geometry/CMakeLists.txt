@@ -13,6 +13,7 @@ add_library(geometry
   convex_hull.cpp
   stable_pose.cpp
   scene.cpp
+  signed_distance.cpp
   detail/polygon.cpp
   detail/arrangement.cpp)
 target_include_directories(geometry PUBLIC ${PROJECT_SOURCE_DIR})

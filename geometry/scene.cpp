@@ -10,7 +10,7 @@ namespace glab {
 
 Eigen::Isometry3d Gripper::X_GBase() const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() << 0, 0, -(design.length - design.tcp_offset) - base_size.z() / 2;
+  X.translation() << 0, 0, -(design.length - design.tcp_offset) - base.size.z() / 2;
   return X;
 }
 

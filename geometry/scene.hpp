@@ -34,8 +34,16 @@ struct Friction {
   double object_object = 0.4;
 };
 
+// The off-the-shelf gripper body behind the fingers: a box (the original default: 0.15 x 0.1 x 0.05 m, x along the
+// finger motion).
+struct GripperBase {
+  Eigen::Vector3d size = Eigen::Vector3d(0.15, 0.1, 0.05);
+  double mass = 1.0;  // kg
+};
+
 struct Scene {
   std::string name;
+  GripperBase gripper_base;              // the cell's gripper; its fingers are the design under evaluation
   FixedBox table;                        // fixed; its top face at z = 0
   SceneObject target;
   std::vector<SceneObject> neighbours;   // movable workpieces: interference, not verification
@@ -43,11 +51,9 @@ struct Scene {
   Friction friction;
 };
 
-// The off-the-shelf gripper: a box base behind the fingers (the original default: 0.15 x 0.1 x 0.05 m, x along the
-// finger motion) and the finger design.
+// The gripper: its base and the finger design.
 struct Gripper {
-  Eigen::Vector3d base_size = Eigen::Vector3d(0.15, 0.1, 0.05);
-  double base_mass = 1.0;  // kg
+  GripperBase base;
   FingerDesign design;
   // The base box's centre in G: behind the fingers' base along -z.
   Eigen::Isometry3d X_GBase() const;

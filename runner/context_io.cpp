@@ -172,7 +172,7 @@ Task load_task(const std::string& name_or_path) {
 Scene parse_scene_yaml(const std::string& text, const std::string& source, const SceneObject& target,
                        const LoadOptions& mesh_options) {
   const YAML::Node root = load_yaml(text, source, "scene");
-  const StrictMap m(root, source, "the scene", {"name", "table", "target", "neighbours", "obstacles", "friction"});
+  const StrictMap m(root, source, "the scene", {"name", "table", "target", "neighbours", "obstacles", "friction", "gripper"});
   Scene scene = builtin_scene("table", target);
   scene.name = m.text("name", std::filesystem::path(source).stem().string());
   scene.neighbours.clear();
@@ -219,6 +219,14 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source, const
       box.X_WB = pose_from(o);
       scene.obstacles.push_back(box);
     }
+  }
+  if (m.has("gripper")) {
+    const StrictMap g(m.get("gripper"), source, "gripper", {"base_size", "base_mass"});
+    scene.gripper_base.size = g.vector3("base_size", scene.gripper_base.size);
+    if (!(scene.gripper_base.size.array() > 0).all())
+      throw InputError(at(source, g.get("base_size")) + ": gripper base_size; rule: three positive lengths");
+    scene.gripper_base.mass =
+        g.number("base_mass", scene.gripper_base.mass, 1e-3, 1e3, "0.001 <= base_mass <= 1000 kg");
   }
   if (m.has("friction")) {
     const StrictMap f(m.get("friction"), source, "friction", {"finger_object", "object_table", "object_object"});

@@ -16,6 +16,7 @@
 //   obstacles:                            # fixed boxes
 //     - {size: [0.1, 0.02, 0.1], position: [0, -0.06, 0.05], rpy: [0, 0, 0]}
 //   friction: {finger_object: 0.11, object_table: 0.26, object_object: 0.4}
+//   gripper: {base_size: [0.15, 0.1, 0.05], base_mass: 1}   # the off-the-shelf gripper body
 // rpy is roll about x, then pitch about y, then yaw about z, fixed axes (R = Rz(yaw) Ry(pitch) Rx(roll)), in degrees.
 #pragma once
 

@@ -55,7 +55,7 @@ struct Context {
 
   Context(const Scene& sc, const Gripper& g, const Task& t, const PlannerSettings& s)
       : scene(sc), gripper(g), task(t), settings(s), mesh(*sc.target.mesh), rays(mesh),
-        target_shape(CollisionShape::from_mesh(mesh)), base_shape(CollisionShape::box(g.base_size)),
+        target_shape(CollisionShape::from_mesh(mesh)), base_shape(CollisionShape::box(g.base.size)),
         right_shape(CollisionShape::box({1, 1, 1})), left_shape(CollisionShape::box({1, 1, 1})),
         table_shape(CollisionShape::box(sc.table.size)), open_pair(make_finger_pair(g.design, g.design.max_opening())),
         inside_offset(1e-7 * mesh.bounding_box().diagonal().norm()) {

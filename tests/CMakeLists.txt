@@ -28,6 +28,7 @@ gripperlab_test(geometry_tests
   geometry/convex_hull_test.cpp
   geometry/stable_pose_test.cpp
   geometry/scene_test.cpp
+  geometry/signed_distance_test.cpp
   geometry/detail/polygon_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS sim)

@@ -51,6 +51,7 @@ void run(const PlanArgs& args) {
   const Scene scene = load_scene(args.scene, target, mesh_options);
   const Task task = load_task(args.task);
   Gripper gripper;
+  gripper.base = scene.gripper_base;
   gripper.design = resolve_design(args.design);
 
   PlannerSettings settings;

@@ -1,6 +1,7 @@
 // The executable end to end: exit codes, one-line errors, JSON output, STL export.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -21,7 +22,8 @@ struct CommandResult {
 
 CommandResult run_gripperlab(const std::string& args) {
   static int calls = 0;  // each run writes its output beside, not into, the test's own directory
-  const auto dir = std::filesystem::temp_directory_path() / ("gripperlab-cli-run-" + std::to_string(++calls));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gripperlab-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(++calls));
   std::filesystem::create_directories(dir);
   const std::string cmd = std::string(GRIPPERLAB_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
                           (dir / "err").string();

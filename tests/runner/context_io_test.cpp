@@ -63,7 +63,7 @@ TEST(ContextIo, SceneFileWithNeighboursObstaclesAndFriction) {
       "name: cell\ntable: {size: [0.4, 0.3, 0.02]}\ntarget: {pose: standing, mass: 0.2}\n"
       "neighbours:\n  - {offset: [0.06, 0, 0]}\n  - {object: cylinder, pose: {position: [0, 0.1, 0]}}\n"
       "obstacles:\n  - {size: [0.1, 0.02, 0.1], position: [0, -0.06, 0.05], rpy: [0, 0, 90]}\n"
-      "friction: {finger_object: 0.3}\n",
+      "friction: {finger_object: 0.3}\ngripper: {base_size: [0.1, 0.08, 0.04], base_mass: 0.8}\n",
       "s.yaml", box());
   EXPECT_EQ(s.name, "cell");
   EXPECT_NEAR(s.table.X_WB.translation().z(), -0.01, 1e-15);
@@ -76,6 +76,8 @@ TEST(ContextIo, SceneFileWithNeighboursObstaclesAndFriction) {
   EXPECT_NEAR((s.obstacles[0].X_WB.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0, 1e-12);
   EXPECT_NEAR(s.friction.finger_object, 0.3, 0);
   EXPECT_NEAR(s.friction.object_table, 0.26, 0);  // the default kept
+  EXPECT_NEAR(s.gripper_base.size.x(), 0.1, 0);
+  EXPECT_NEAR(s.gripper_base.mass, 0.8, 0);
 }
 
 TEST(ContextIo, BadSceneFilesNameLineKeyAndRule) {

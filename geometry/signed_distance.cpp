@@ -1,0 +1,122 @@
+#include "geometry/signed_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/errors.hpp"
+#include "geometry/ray_caster.hpp"
+
+namespace glab {
+
+double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c) {
+  // Closest point by Voronoi regions of the triangle (vertices, edges, face).
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double denom = 1 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double cell, double band) {
+  GLAB_ASSERT(cell > 0 && band >= cell && !mesh.faces.empty());
+  SignedDistanceField f;
+  f.cell_ = cell;
+  f.band_ = band;
+  const Eigen::AlignedBox3d box = mesh.bounding_box();
+  const double margin = band + cell;
+  f.origin_ = box.min() - Eigen::Vector3d::Constant(margin);
+  const Eigen::Vector3d span = box.sizes() + Eigen::Vector3d::Constant(2 * margin);
+  for (int a = 0; a < 3; ++a) f.dims_[a] = static_cast<int>(std::ceil(span[a] / cell)) + 1;
+  const std::size_t n = static_cast<std::size_t>(f.dims_.x()) * f.dims_.y() * f.dims_.z();
+  std::vector<double> dist(n, band);
+  auto node = [&](int i, int j, int k) -> Eigen::Vector3d {  // a value, not an Eigen expression of a temporary
+    return f.origin_ + cell * Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
+  };
+  auto idx = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * f.dims_.y() + j) * f.dims_.x() + i; };
+
+  // Unsigned distance within the band, triangle by triangle over the nodes of its expanded bounding box.
+  for (const auto& t : mesh.faces) {
+    const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    Eigen::Vector3d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    lo = lo.cwiseMin(c).array() - band;
+    hi = hi.cwiseMax(c).array() + band;
+    Eigen::Vector3i l, h;
+    for (int d = 0; d < 3; ++d) {
+      l[d] = std::max(0, static_cast<int>(std::floor((lo[d] - f.origin_[d]) / cell)));
+      h[d] = std::min(f.dims_[d] - 1, static_cast<int>(std::ceil((hi[d] - f.origin_[d]) / cell)));
+    }
+    for (int k = l.z(); k <= h.z(); ++k)
+      for (int j = l.y(); j <= h.y(); ++j)
+        for (int i = l.x(); i <= h.x(); ++i) {
+          double& d = dist[idx(i, j, k)];
+          d = std::min(d, point_triangle_distance(node(i, j, k), a, b, c));
+        }
+  }
+
+  // Sign by ray parity along each grid row in +x: inside between odd and even crossings.
+  const RayCaster rays(mesh);
+  const double jitter = 1e-7 * cell;  // off the grid lines, so rows never run exactly along edges
+  for (int k = 0; k < f.dims_.z(); ++k)
+    for (int j = 0; j < f.dims_.y(); ++j) {
+      const Eigen::Vector3d start = node(0, j, k) + Eigen::Vector3d(-cell, jitter, 1.37 * jitter);
+      std::vector<double> crossings;
+      double t = 0;
+      while (auto hit = rays.first_hit(start, Eigen::Vector3d::UnitX(), t)) {
+        crossings.push_back(hit->distance);
+        t = hit->distance + 1e-9;
+        if (crossings.size() > 100000) break;
+      }
+      std::size_t next = 0;
+      bool inside = false;
+      for (int i = 0; i < f.dims_.x(); ++i) {
+        const double x = cell * (i + 1);  // distance of node i from `start`
+        while (next < crossings.size() && crossings[next] < x) {
+          inside = !inside;
+          ++next;
+        }
+        if (inside) dist[idx(i, j, k)] = -dist[idx(i, j, k)];
+      }
+    }
+  f.values_.assign(dist.begin(), dist.end());
+  return f;
+}
+
+double SignedDistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+  const Eigen::Vector3d g = (p - origin_) / cell_;
+  const int i = static_cast<int>(std::floor(g.x())), j = static_cast<int>(std::floor(g.y())),
+            k = static_cast<int>(std::floor(g.z()));
+  if (i < 0 || j < 0 || k < 0 || i + 1 >= dims_.x() || j + 1 >= dims_.y() || k + 1 >= dims_.z()) {
+    if (gradient) gradient->setZero();
+    return band_;
+  }
+  const double u = g.x() - i, v = g.y() - j, w = g.z() - k;
+  const double c000 = at(i, j, k), c100 = at(i + 1, j, k), c010 = at(i, j + 1, k), c110 = at(i + 1, j + 1, k);
+  const double c001 = at(i, j, k + 1), c101 = at(i + 1, j, k + 1), c011 = at(i, j + 1, k + 1),
+               c111 = at(i + 1, j + 1, k + 1);
+  const double c00 = c000 + u * (c100 - c000), c10 = c010 + u * (c110 - c010);
+  const double c01 = c001 + u * (c101 - c001), c11 = c011 + u * (c111 - c011);
+  const double c0 = c00 + v * (c10 - c00), c1 = c01 + v * (c11 - c01);
+  if (gradient) {
+    const double dx0 = (c100 - c000) + v * ((c110 - c010) - (c100 - c000));
+    const double dx1 = (c101 - c001) + v * ((c111 - c011) - (c101 - c001));
+    const double dy0 = c10 - c00, dy1 = c11 - c01;
+    *gradient = Eigen::Vector3d(dx0 + w * (dx1 - dx0), dy0 + w * (dy1 - dy0), c1 - c0) / cell_;
+  }
+  return c0 + w * (c1 - c0);
+}
+
+}  // namespace glab

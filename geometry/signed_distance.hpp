@@ -1,0 +1,39 @@
+// A signed distance field of a closed mesh on a regular grid: negative inside, trilinear between nodes, with the
+// analytic gradient of the interpolant. Exact (point-triangle) distances are computed within `band` of the surface;
+// farther nodes hold +-band. Contact only ever asks near the surface.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+
+namespace glab {
+
+class SignedDistanceField {
+ public:
+  SignedDistanceField() = default;
+  // `cell` the node spacing (m), `band` the half-width of the exact zone (m). The mesh must be watertight.
+  static SignedDistanceField build(const TriangleMesh& mesh, double cell, double band);
+
+  // Distance at p (mesh frame); outside the grid, +band. With `gradient`, also its gradient (zero outside).
+  double distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
+
+  double cell() const { return cell_; }
+  double band() const { return band_; }
+  const Eigen::Vector3d& origin() const { return origin_; }
+  Eigen::Vector3i dims() const { return dims_; }
+
+ private:
+  float at(int i, int j, int k) const { return values_[(static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i]; }
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  double cell_ = 0, band_ = 0;
+  std::vector<float> values_;
+};
+
+// Exact distance from p to triangle (a, b, c).
+double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c);
+
+}  // namespace glab
