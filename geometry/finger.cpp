@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const ParameterInfo kParameters[] = {
+const std::vector<ParameterInfo> kParameters = {
     {"length", &FingerDesign::length, ParameterUnit::metre, 0, 0.2, "length of the finger along the approach"},
     {"width", &FingerDesign::width, ParameterUnit::metre, 0, 0.025, "thickness of the finger behind its face"},
     {"depth", &FingerDesign::depth, ParameterUnit::metre, 0, 0.025, "breadth of the grasping face"},
@@ -90,7 +90,7 @@ double split_eps(const FingerDesign& d) { return 1e-9 * std::max(d.length, d.dep
 
 }  // namespace
 
-std::span<const ParameterInfo> finger_parameters() { return kParameters; }
+const std::vector<ParameterInfo>& finger_parameters() { return kParameters; }
 
 const ParameterInfo* find_finger_parameter(const std::string& name) {
   for (const auto& p : kParameters)

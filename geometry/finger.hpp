@@ -13,7 +13,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <span>
+#include <vector>
 #include <string>
 
 #include "geometry/mesh.hpp"
@@ -50,7 +50,7 @@ struct ParameterInfo {
   const char* meaning;
   bool is_angle() const { return unit == ParameterUnit::radian; }
 };
-std::span<const ParameterInfo> finger_parameters();
+const std::vector<ParameterInfo>& finger_parameters();
 const ParameterInfo* find_finger_parameter(const std::string& name);
 
 // Walls behind a cutout thinner than this are rejected: a printed wall needs material.

@@ -67,23 +67,30 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
         }
   }
 
-  // Sign by ray parity along each grid row in +x: inside between odd and even crossings.
+  // Sign by ray parity along each grid row in +x: inside between odd and even crossings. Rows are offset from the
+  // grid lines by a few percent of a cell (well above Embree's float resolution) so they never run in a face's plane
+  // (grid rows often fall exactly in a part's flat faces); a row with an odd count of crossings grazed an edge and is
+  // cast again at another offset.
   const RayCaster rays(mesh);
-  const double jitter = 1e-7 * cell;  // off the grid lines, so rows never run exactly along edges
+  const double offsets[4][2] = {{0.0123, 0.0177}, {-0.0211, 0.0093}, {0.0071, -0.0249}, {-0.0157, -0.0131}};
   for (int k = 0; k < f.dims_.z(); ++k)
     for (int j = 0; j < f.dims_.y(); ++j) {
-      const Eigen::Vector3d start = node(0, j, k) + Eigen::Vector3d(-cell, jitter, 1.37 * jitter);
       std::vector<double> crossings;
-      double t = 0;
-      while (auto hit = rays.first_hit(start, Eigen::Vector3d::UnitX(), t)) {
-        crossings.push_back(hit->distance);
-        t = hit->distance + 1e-9;
-        if (crossings.size() > 100000) break;
+      for (const auto& off : offsets) {
+        const Eigen::Vector3d start = node(0, j, k) + Eigen::Vector3d(-cell, off[0] * cell, off[1] * cell);
+        crossings.clear();
+        double t = 0;
+        while (auto hit = rays.first_hit(start, Eigen::Vector3d::UnitX(), t)) {
+          crossings.push_back(hit->distance);
+          t = hit->distance + 2e-3 * cell;  // past the hit by more than Embree's float resolution
+          if (crossings.size() > 100000) break;
+        }
+        if (crossings.size() % 2 == 0) break;
       }
       std::size_t next = 0;
       bool inside = false;
       for (int i = 0; i < f.dims_.x(); ++i) {
-        const double x = cell * (i + 1);  // distance of node i from `start`
+        const double x = cell * (i + 1);  // distance of node i from the row's start
         while (next < crossings.size() && crossings[next] < x) {
           inside = !inside;
           ++next;

@@ -1,9 +1,20 @@
-# sim: grasp planning (paper Section 3.1) and, with the simulation issue, dynamic grasp simulation on Simbody
-# (Section 3.2). It uses geometry; runner drives it.
+# sim: grasp planning (paper Section 3.1) and dynamic grasp simulation on Simbody (Section 3.2). It uses geometry;
+# runner drives it.
+find_package(Threads REQUIRED)
+
+# The units that include Simbody are compiled as C++17: Simbody 3.7's headers (Debian 12) do not compile as C++20
+# (ambiguous reversed operator== of its index types; fixed upstream in 3.8, simbody/simbody#748). No public header of
+# sim includes Simbody, so the rest of the project stays C++20.
+add_library(sim_simbody OBJECT
+  grasp_simulator.cpp
+  detail/contact_forces.cpp)
+set_target_properties(sim_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sim_simbody PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim_simbody PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon gripperlab_warnings)
+
 add_library(sim
   grasp_filter.cpp
-  grasp_planner.cpp)
+  grasp_planner.cpp
+  $<TARGET_OBJECTS:sim_simbody>)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim PUBLIC geometry SimTKsimbody SimTKmath SimTKcommon PRIVATE gripperlab_warnings)
-find_package(Threads REQUIRED)
-target_link_libraries(sim PRIVATE Threads::Threads)
+target_link_libraries(sim PUBLIC geometry PRIVATE SimTKsimbody SimTKmath SimTKcommon Threads::Threads gripperlab_warnings)

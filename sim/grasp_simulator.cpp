@@ -1,0 +1,491 @@
+#include "sim/grasp_simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <cstdlib>
+
+#include "geometry/collision.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/shapes.hpp"
+#include "sim/detail/contact_forces.hpp"
+
+namespace glab {
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::success: return "success";
+    case Outcome::missed: return "missed";
+    case Outcome::dropped: return "dropped";
+    case Outcome::slipped: return "slipped";
+    case Outcome::collision: return "collision";
+    case Outcome::interference: return "interference";
+    case Outcome::unstable: return "unstable";
+  }
+  return "?";
+}
+
+SimulationSettings::SimulationSettings() {
+  finger_object.friction = 0.11;
+  object_table.friction = 0.26;
+  object_table.stiffness = 2e8;  // broad flat contacts: softer keeps the explicit step stable (K = k A)
+  object_table.bristle_stiffness = 5e7;
+  object_object.friction = 0.4;
+  object_object.stiffness = 2e8;
+  object_object.bristle_stiffness = 5e7;
+}
+
+namespace {
+
+SimTK::Vec3 vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+SimTK::Rotation rot(const Eigen::Matrix3d& R) {
+  SimTK::Mat33 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = R(i, j);
+  return SimTK::Rotation(m, true);
+}
+SimTK::Transform xform(const Eigen::Isometry3d& X) { return {rot(X.linear()), vec(X.translation())}; }
+Eigen::Isometry3d iso(const SimTK::Transform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.linear()(i, j) = X.R().asMat33()(i, j);
+  out.translation() = eig(X.p());
+  return out;
+}
+
+SimTK::MassProperties mass_properties(const TriangleMesh& mesh, double mass) {
+  const MassProperties mp = compute_mass_properties(mesh);
+  const Eigen::Matrix3d I = mp.inertia_for_mass(mass);  // about the centroid
+  const SimTK::Inertia I_c(SimTK::Mat33(I(0, 0), I(0, 1), I(0, 2), I(1, 0), I(1, 1), I(1, 2), I(2, 0), I(2, 1), I(2, 2)));
+  const SimTK::Vec3 c = vec(mp.centroid);
+  return SimTK::MassProperties(mass, c, I_c.shiftFromMassCenter(c, mass));
+}
+
+// The base's path in its mobilizer frame F (= world rotated into G): straight along the approach, then up.
+struct BasePath {
+  Eigen::Matrix3d R_GW;
+  Eigen::Vector3d start_W, grasp_W;
+  double t_move = 0, move_time = 0;   // approach phase
+  double lift_start = INFINITY, lift_height = 0, lift_speed = 0;
+  Eigen::Vector3d position_W(double t) const {
+    Eigen::Vector3d p = grasp_W;
+    if (t < t_move + move_time)
+      p = start_W + (grasp_W - start_W) * std::clamp((t - t_move) / std::max(move_time, 1e-12), 0.0, 1.0);
+    if (t > lift_start) p.z() += std::min(lift_height, lift_speed * (t - lift_start));
+    return p;
+  }
+  Eigen::Vector3d velocity_W(double t) const {
+    if (t >= t_move && t < t_move + move_time) return (grasp_W - start_W) / move_time;
+    if (t > lift_start && lift_speed * (t - lift_start) < lift_height) return {0, 0, lift_speed};
+    return Eigen::Vector3d::Zero();
+  }
+};
+
+class BaseMotion : public SimTK::Motion::Custom::Implementation {
+ public:
+  explicit BaseMotion(const BasePath* path) : path_(path) {}
+  SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
+  void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
+    const Eigen::Vector3d p = path_->R_GW * path_->position_W(s.getTime());
+    for (int i = 0; i < nq; ++i) q[i] = p[i];
+  }
+  void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qdot) const override {
+    const Eigen::Vector3d v = path_->R_GW * path_->velocity_W(s.getTime());
+    for (int i = 0; i < nq; ++i) qdot[i] = v[i];
+  }
+  void calcPrescribedPositionDotDot(const SimTK::State&, int nq, SimTK::Real* qdotdot) const override {
+    for (int i = 0; i < nq; ++i) qdotdot[i] = 0;
+  }
+
+ private:
+  const BasePath* path_;
+};
+
+// Both fingers: position servo on a closing ramp, saturated at the force limit; the sideways mode damped.
+struct ServoCommand {
+  double close_start = INFINITY;
+  double open = 0, target_min = 0, speed = 0.1;
+};
+class FingerServo : public SimTK::Force::Custom::Implementation {
+ public:
+  FingerServo(const SimTK::MobilizedBody& right, const SimTK::MobilizedBody& left, double force_limit,
+              const ServoCommand* cmd)
+      : right_(right), left_(left), limit_(force_limit), cmd_(cmd) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobility) const override {
+    const double t = s.getTime();
+    double target = cmd_->open, target_v = 0;
+    if (t > cmd_->close_start) {
+      target = cmd_->open - cmd_->speed * (t - cmd_->close_start);
+      target_v = -cmd_->speed;
+      if (target < cmd_->target_min) {
+        target = cmd_->target_min;
+        target_v = 0;
+      }
+    }
+    const double qr = right_.getOneQ(s, SimTK::MobilizerQIndex(0)), ql = left_.getOneQ(s, SimTK::MobilizerQIndex(0));
+    const double ur = right_.getOneU(s, SimTK::MobilizerUIndex(0)), ul = left_.getOneU(s, SimTK::MobilizerUIndex(0));
+    auto servo = [&](double q, double u) {
+      return std::clamp(kKp * (target - q) + kKv * (target_v - u), -limit_, limit_);
+    };
+    const double sideways = kCouple * (ur - ul) / 2;
+    right_.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), servo(qr, ur) - sideways, mobility);
+    left_.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), servo(ql, ul) + sideways, mobility);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  // Gains chosen for a 0.05 kg finger and 0.5 ms explicit steps: Kv h / m = 0.4, Kp h^2 / m = 0.05.
+  static constexpr double kKp = 1e4, kKv = 40, kCouple = 20;
+  const SimTK::MobilizedBody &right_, &left_;
+  double limit_;
+  const ServoCommand* cmd_;
+};
+
+}  // namespace
+
+struct GraspSimulator::Shared {
+  Scene scene;
+  Gripper gripper;
+  SimulationSettings settings;
+  double interference_limit;
+  FingerPair closed_pair;  // finger meshes in their frames; placement comes from the sliders
+  TriangleMesh base_mesh;
+  ContactGeometry target, base, right, left;
+  std::vector<ContactGeometry> neighbours;  // one per neighbour (they may differ)
+  std::vector<ContactGeometry> obstacles;
+  std::vector<TriangleMesh> obstacle_meshes;
+  // Kinematic approach: the open gripper's collision shapes.
+  std::unique_ptr<CollisionShape> base_shape, right_shape, left_shape;
+  std::vector<std::pair<const CollisionShape*, Eigen::Isometry3d>> world_shapes;
+  std::vector<CollisionShape> owned_shapes;
+};
+
+GraspSimulator::~GraspSimulator() = default;
+
+GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const SimulationSettings& settings,
+                               double interference_limit) {
+  validate(gripper.design);
+  auto shared = std::make_shared<Shared>();
+  shared->scene = scene;
+  shared->gripper = gripper;
+  shared->settings = settings;
+  shared->settings.finger_object.friction = scene.friction.finger_object;
+  shared->settings.object_table.friction = scene.friction.object_table;
+  shared->settings.object_object.friction = scene.friction.object_object;
+  shared->interference_limit = interference_limit;
+  const SimulationSettings& s = shared->settings;
+  shared->closed_pair = make_finger_pair(gripper.design, gripper.design.max_opening());
+  shared->base_mesh = transformed(make_box(gripper.base.size), Eigen::Affine3d(gripper.X_GBase().matrix()));  // in G
+  shared->target = ContactGeometry::make(*scene.target.mesh, s.sample_spacing, s.field_cell);
+  shared->base = ContactGeometry::make(shared->base_mesh, s.sample_spacing * 2, 1e-3);
+  shared->right = ContactGeometry::make(shared->closed_pair.right_F, s.sample_spacing, s.field_cell);
+  shared->left = ContactGeometry::make(shared->closed_pair.left_L, s.sample_spacing, s.field_cell);
+  for (const auto& n : scene.neighbours)
+    shared->neighbours.push_back(ContactGeometry::make(*n.mesh, s.sample_spacing, s.field_cell));
+  for (const auto& o : scene.obstacles) {
+    shared->obstacle_meshes.push_back(make_box(o.size));
+    shared->obstacles.push_back(ContactGeometry::make(shared->obstacle_meshes.back(), s.sample_spacing * 2, 1e-3));
+  }
+  shared->base_shape = std::make_unique<CollisionShape>(CollisionShape::box(gripper.base.size));
+  shared->right_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(shared->closed_pair.right_F));
+  shared->left_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(shared->closed_pair.left_L));
+  shared->owned_shapes.reserve(2 + scene.neighbours.size() + scene.obstacles.size());
+  shared->owned_shapes.push_back(CollisionShape::from_mesh(*scene.target.mesh));
+  shared->owned_shapes.push_back(CollisionShape::box(scene.table.size));
+  for (const auto& n : scene.neighbours) shared->owned_shapes.push_back(CollisionShape::from_mesh(*n.mesh));
+  for (const auto& o : scene.obstacles) shared->owned_shapes.push_back(CollisionShape::box(o.size));
+  std::size_t k = 0;
+  shared->world_shapes.push_back({&shared->owned_shapes[k++], scene.target.X_WO});
+  shared->world_shapes.push_back({&shared->owned_shapes[k++], scene.table.X_WB});
+  for (const auto& n : scene.neighbours) shared->world_shapes.push_back({&shared->owned_shapes[k++], n.X_WO});
+  for (const auto& o : scene.obstacles) shared->world_shapes.push_back({&shared->owned_shapes[k++], o.X_WB});
+  shared_ = shared;
+}
+
+GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Shared& sh = *shared_;
+  const SimulationSettings& set = sh.settings;
+  const FingerDesign& design = sh.gripper.design;
+  const Scene& scene = sh.scene;
+  GraspRecord rec;
+
+  // The path: from `standoff` back along the approach to the grasp pose; kinematically skipped up to
+  // `approach_gap` before the first contact of the open gripper with anything.
+  BasePath path;
+  path.R_GW = X_WG.linear().transpose();
+  path.grasp_W = X_WG.translation();
+  const Eigen::Vector3d approach_W = X_WG.linear().col(2);
+  double start_back = set.standoff;
+  if (set.kinematic_approach) {
+    auto free_at = [&](double back) {
+      Eigen::Isometry3d X = X_WG;
+      X.translation() -= back * approach_W;
+      const std::pair<const CollisionShape*, Eigen::Isometry3d> parts[3] = {
+          {sh.base_shape.get(), X * sh.gripper.X_GBase()},
+          {sh.right_shape.get(), X * sh.closed_pair.X_GR},
+          {sh.left_shape.get(), X * sh.closed_pair.X_GL}};
+      for (const auto& [shape, X_W] : parts)
+        for (const auto& [other, X_Wo] : sh.world_shapes)
+          if (collide(*shape, X_W, *other, X_Wo)) return false;
+      return true;
+    };
+    // The last contact-free distance walking in from the standoff, to 1 mm, then the gap before it.
+    double contact_at = -1;
+    for (double back = set.standoff; back > 0; back -= 5e-3)
+      if (!free_at(back)) {
+        contact_at = back;
+        break;
+      }
+    if (contact_at > 0) {
+      double lo = contact_at, hi = std::min(set.standoff, contact_at + 5e-3);  // lo collides, hi is free
+      while (hi - lo > 1e-3) {
+        const double mid = (lo + hi) / 2;
+        (free_at(mid) ? hi : lo) = mid;
+      }
+      start_back = std::min(set.standoff, hi + set.approach_gap);
+    } else {
+      start_back = std::min(set.standoff, set.approach_gap);
+    }
+  }
+  path.start_W = path.grasp_W - start_back * approach_W;
+  path.t_move = set.settle_time;
+  path.move_time = start_back / set.approach_speed;
+  path.lift_height = set.lift_height;
+  path.lift_speed = set.lift_speed;
+
+  // The multibody system.
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::Gravity gravity(forces, matter, -SimTK::ZAxis, 9.81);
+  matter.setShowDefaultGeometry(false);
+
+  SimTK::Body::Rigid target_body(mass_properties(*scene.target.mesh, scene.target.mass));
+  SimTK::MobilizedBody::Free target(matter.Ground(), SimTK::Transform(), target_body, SimTK::Transform());
+  std::vector<SimTK::MobilizedBody::Free> neighbours;
+  for (const auto& n : scene.neighbours) {
+    SimTK::Body::Rigid body(mass_properties(*n.mesh, n.mass));
+    neighbours.emplace_back(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  }
+  std::vector<SimTK::MobilizedBody::Weld> obstacles;
+  for (const auto& o : scene.obstacles) {
+    SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1)));
+    obstacles.emplace_back(matter.Ground(), xform(o.X_WB), body, SimTK::Transform());
+  }
+  SimTK::Body::Rigid base_body(SimTK::MassProperties(sh.gripper.base.mass, SimTK::Vec3(0), SimTK::Inertia(1e-3)));
+  // Base frame = G; its mobilizer frame F on the ground is the world rotated into G, so q = R_GW p_WG.
+  SimTK::MobilizedBody::Translation base(matter.Ground(), SimTK::Transform(rot(X_WG.linear())), base_body,
+                                         SimTK::Transform());
+  SimTK::Motion::Custom base_motion(base, new BaseMotion(&path));
+  const double z_base = -(design.length - design.tcp_offset);
+  const SimTK::MassProperties finger_mp = mass_properties(sh.closed_pair.right_F, set.finger_mass);
+  SimTK::Body::Rigid finger_body(finger_mp);
+  // Right finger: slides along +x of G; its body frame is the finger frame of finger.hpp.
+  SimTK::MobilizedBody::Slider right(base, SimTK::Transform(SimTK::Vec3(0, 0, z_base)), finger_body,
+                                     SimTK::Transform(~rot(sh.closed_pair.X_GR.linear())));
+  const SimTK::Rotation flip(SimTK::Pi, SimTK::ZAxis);  // the left slider's axis is -x of G
+  SimTK::Body::Rigid left_body(mass_properties(sh.closed_pair.left_L, set.finger_mass));
+  SimTK::MobilizedBody::Slider left(base, SimTK::Transform(flip, SimTK::Vec3(0, 0, z_base)), left_body,
+                                    SimTK::Transform(~(~flip * rot(sh.closed_pair.X_GL.linear()))));
+  const double s_min = design.min_opening() / 2, s_max = design.max_opening() / 2;
+  SimTK::Force::MobilityLinearStop(forces, right, SimTK::MobilizerQIndex(0), 1e5, 1.0, s_min, s_max);
+  SimTK::Force::MobilityLinearStop(forces, left, SimTK::MobilizerQIndex(0), 1e5, 1.0, s_min, s_max);
+  ServoCommand cmd;
+  cmd.open = s_max;
+  cmd.target_min = s_min - 0.02;
+  cmd.speed = set.close_speed;
+  SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd));
+
+  auto* contact = new ContactForces(matter, 3e-3);
+  const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target);
+  const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right);
+  const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left);
+  const int b_base = contact->add_body(base.getMobilizedBodyIndex(), &sh.base);
+  std::vector<int> gripper_fixed_pairs, object_finger_pairs(2);
+  object_finger_pairs[0] = contact->add_pair(b_right, b_target, set.finger_object);
+  object_finger_pairs[1] = contact->add_pair(b_left, b_target, set.finger_object);
+  contact->add_pair(b_target, ContactForces::kHalfSpace, set.object_table);
+  contact->add_pair(b_base, b_target, set.finger_object);
+  for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kHalfSpace, set.object_table));
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i]);
+    contact->add_pair(b, ContactForces::kHalfSpace, set.object_table);
+    for (int g : {b_right, b_left, b_base}) contact->add_pair(g, b, set.finger_object);
+    contact->add_pair(b_target, b, set.object_object);
+  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const int b = contact->add_body(obstacles[i].getMobilizedBodyIndex(), &sh.obstacles[i]);
+    for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, b, set.object_table));
+    contact->add_pair(b_target, b, set.object_table);
+  }
+  SimTK::Force::Custom contact_force(forces, contact);
+
+  SimTK::State state = system.realizeTopology();
+  target.setQToFitTransform(state, xform(scene.target.X_WO));
+  for (std::size_t i = 0; i < neighbours.size(); ++i) neighbours[i].setQToFitTransform(state, xform(scene.neighbours[i].X_WO));
+  right.setOneQ(state, SimTK::MobilizerQIndex(0), s_max);
+  left.setOneQ(state, SimTK::MobilizerQIndex(0), s_max);
+  system.realize(state, SimTK::Stage::Position);
+  // Objects start at their resting penetration (no drop onto the table): lower each by what gravity would press in.
+  system.realizeModel(state);
+  contact->reset(state);
+
+  SimTK::SemiExplicitEulerIntegrator integ(system, set.step);
+  integ.initialize(state);
+  auto now = [&]() -> const SimTK::State& { return integ.getState(); };
+  auto X_GO = [&]() { return iso(~base.getBodyTransform(now()) * target.getBodyTransform(now())); };
+  const auto neighbours_before = [&] {
+    std::vector<Eigen::Isometry3d> poses;
+    for (const auto& n : neighbours) poses.push_back(iso(n.getBodyTransform(now())));
+    return poses;
+  }();
+  const double z_target0 = iso(target.getBodyTransform(now())).translation().z();
+
+  auto finish = [&](Outcome o, const std::string& why) {
+    rec.outcome = o;
+    rec.end_reason = why;
+    rec.sim_time = now().getTime();
+    rec.steps = static_cast<std::size_t>(integ.getNumStepsTaken());
+    rec.max_penetration = contact->max_penetration();
+    rec.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
+    return rec;
+  };
+  // One step; false when the run became unstable or hit a fixed obstacle.
+  std::string stop_reason;
+  Outcome stop_outcome = Outcome::unstable;
+  auto step = [&]() {
+    integ.stepTo(now().getTime() + set.step);
+    contact->commit(now());
+    const SimTK::Vector& q = now().getQ();
+    for (int i = 0; i < q.size(); ++i)
+      if (!std::isfinite(q[i])) {
+        stop_reason = "the state became non-finite";
+        stop_outcome = Outcome::unstable;
+        return false;
+      }
+    if (contact->max_penetration() > set.unstable_penetration) {
+      stop_reason = "penetration beyond " + std::to_string(set.unstable_penetration * 1e3) + " mm";
+      stop_outcome = Outcome::unstable;
+      return false;
+    }
+    for (int p : gripper_fixed_pairs)
+      if (contact->pair_touching(p)) {
+        stop_reason = "the gripper touched the table or a fixed obstacle";
+        stop_outcome = Outcome::collision;
+        return false;
+      }
+    return true;
+  };
+  auto run_until = [&](double t_end, auto&& done) {
+    while (now().getTime() < t_end - 1e-12) {
+      if (!step()) return false;
+      if (done()) return true;
+    }
+    return true;
+  };
+  auto never = [] { return false; };
+
+  // Settle and approach.
+  if (std::getenv("GLAB_TRACE")) {
+    system.realize(now(), SimTK::Stage::Position);
+    const SimTK::Transform Xr = right.getBodyTransform(now()), Xl = left.getBodyTransform(now());
+    std::fprintf(stderr, "right origin %s x-axis %s z-axis %s\nleft origin %s z-axis %s\n",
+                 (std::ostringstream() << Xr.p()).str().c_str(), (std::ostringstream() << Xr.R().x()).str().c_str(),
+                 (std::ostringstream() << Xr.R().z()).str().c_str(), (std::ostringstream() << Xl.p()).str().c_str(),
+                 (std::ostringstream() << Xl.R().z()).str().c_str());
+  }
+  auto trace_pairs = [&] {
+    if (!std::getenv("GLAB_TRACE")) return false;
+    if (integ.getNumStepsTaken() % 40 == 0) {
+      std::fprintf(stderr, "t=%.3f obj x=%.4f pairs:", now().getTime(), target.getBodyOriginLocation(now())[0]);
+      for (int p = 0; p < 8; ++p) std::fprintf(stderr, " %d", contact->pair_touching(p) ? 1 : 0);
+      std::fprintf(stderr, "\n");
+    }
+    return false;
+  };
+  if (!run_until(path.t_move + path.move_time + set.dwell_time, trace_pairs)) return finish(stop_outcome, stop_reason);
+  rec.X_GO_before = X_GO();
+  // Close until the fingers stop (speed < 1 mm/s for 10 steps) or close_time runs out.
+  cmd.close_start = now().getTime();
+  int still = 0;
+  const bool closed_early = [&] {
+    const double t_end = cmd.close_start + set.close_time;
+    while (now().getTime() < t_end - 1e-12) {
+      if (!step()) return false;
+      const double ur = right.getOneU(now(), SimTK::MobilizerUIndex(0)), ul = left.getOneU(now(), SimTK::MobilizerUIndex(0));
+      still = (std::abs(ur) < 1e-3 && std::abs(ul) < 1e-3 && now().getTime() > cmd.close_start + 0.02) ? still + 1 : 0;
+      if (std::getenv("GLAB_TRACE") && (integ.getNumStepsTaken() % 40 == 0 || now().getTime() > 0.398))
+        std::fprintf(stderr, "t=%.3f qr=%.5f qL=%.5f ur=%.4f touchR=%d touchL=%d obj=(%.4f %.4f %.4f) base=(%.4f %.4f %.4f)\n",
+                     now().getTime(), right.getOneQ(now(), SimTK::MobilizerQIndex(0)),
+                     left.getOneQ(now(), SimTK::MobilizerQIndex(0)), ur, contact->pair_touching(object_finger_pairs[0]),
+                     contact->pair_touching(object_finger_pairs[1]), target.getBodyOriginLocation(now())[0],
+                     target.getBodyOriginLocation(now())[1], target.getBodyOriginLocation(now())[2],
+                     base.getBodyOriginLocation(now())[0], base.getBodyOriginLocation(now())[1],
+                     base.getBodyOriginLocation(now())[2]);
+      if (set.early_stop && still >= 10) return true;
+    }
+    return true;
+  }();
+  if (!closed_early && !stop_reason.empty()) return finish(stop_outcome, stop_reason);
+  rec.touching_right = contact->pair_touching(object_finger_pairs[0]);
+  rec.touching_left = contact->pair_touching(object_finger_pairs[1]);
+  if (!rec.touching_right || !rec.touching_left) {
+    rec.X_GO_after = X_GO();
+    return finish(Outcome::missed, "the closed fingers do not both touch the object");
+  }
+  const Eigen::Isometry3d X_GO_closed = X_GO();
+  // Lift, then hold until the object rests in the hand.
+  path.lift_start = now().getTime();
+  const double lift_end = path.lift_start + set.lift_height / set.lift_speed;
+  if (!run_until(lift_end, never)) return finish(stop_outcome, stop_reason);
+  Eigen::Isometry3d last = X_GO();
+  int resting = 0;
+  const double hold_end = lift_end + set.hold_time;
+  bool rested = false;
+  if (!run_until(hold_end, [&] {
+        const Eigen::Isometry3d cur = X_GO();
+        resting = (cur.translation() - last.translation()).norm() < 1e-7 ? resting + 1 : 0;
+        last = cur;
+        rested = set.early_stop && now().getTime() > lift_end + 0.05 && resting >= 40;
+        return rested;
+      }))
+    return finish(stop_outcome, stop_reason);
+
+  rec.X_GO_after = X_GO();
+  rec.slip = (rec.X_GO_after.translation() - X_GO_closed.translation()).norm();
+  rec.lift_gain = iso(target.getBodyTransform(now())).translation().z() - z_target0;
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    const Eigen::Isometry3d after = iso(neighbours[i].getBodyTransform(now()));
+    rec.interference += (after.translation() - neighbours_before[i].translation()).norm() +
+                        Eigen::AngleAxisd(after.linear() * neighbours_before[i].linear().transpose()).angle();
+  }
+  system.realize(now(), SimTK::Stage::Position);
+  for (const ContactSample& c : contact->contacts(now())) {
+    if (c.body != b_target && c.other != b_target) continue;
+    ContactSample on_object = c;
+    if (c.other == b_target) {  // the force acts on the other body: flip it onto the object
+      on_object.force_W = -c.force_W;
+      on_object.normal_W = -c.normal_W;
+      std::swap(on_object.body, on_object.other);
+    }
+    rec.object_contacts.push_back(on_object);
+    rec.contact_finger.push_back(on_object.other == b_right ? 0 : on_object.other == b_left ? 1 : -1);
+  }
+  rec.touching_right = contact->pair_touching(object_finger_pairs[0]);
+  rec.touching_left = contact->pair_touching(object_finger_pairs[1]);
+  const std::string ended = rested ? "the object rests in the hand" : "the hold time ran out";
+  if (!rec.touching_right || !rec.touching_left || rec.lift_gain < 0.5 * set.lift_height)
+    return finish(Outcome::dropped, "the object is no longer held after the lift");
+  if (rec.slip > set.slip_limit) return finish(Outcome::slipped, "the object slid in the hand beyond the slip limit");
+  if (rec.interference > sh.interference_limit)
+    return finish(Outcome::interference, "neighbours moved beyond the interference limit");
+  return finish(Outcome::success, ended);
+}
+
+}  // namespace glab

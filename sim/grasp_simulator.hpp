@@ -1,0 +1,78 @@
+// Dynamic simulation of one grasp on Simbody (paper Section 3.2): approach, close, lift, hold; then the outcome.
+//
+// Bodies: the target and the movable neighbours (free bodies, inertia from their meshes), fixed obstacles, the
+// gripper base moved by a prescribed motion along the planned path, and two fingers on sliders with joint stops at
+// [jawdist/2, jawdist/2 + stroke/2]. Each finger is driven by a position servo that follows a closing ramp and
+// saturates at the design's force, like an off-the-shelf electric gripper; a damper couples the two fingers' sideways
+// mode. Contact: contact.hpp. Integration: semi-explicit Euler at a fixed step, with the friction anchors committed
+// between steps.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/scene.hpp"
+#include "sim/contact_types.hpp"
+
+namespace glab {
+
+enum class Outcome { success, missed, dropped, slipped, collision, interference, unstable };
+const char* outcome_name(Outcome o);
+
+struct SimulationSettings {
+  double step = 0.5e-3;           // s
+  double settle_time = 0.0;       // s at rest before the approach (the reference script: 0.05)
+  double standoff = 0.3;          // m back along the approach where the path starts
+  double approach_speed = 0.24;   // m/s, the robot's
+  bool kinematic_approach = true; // jump along the path to `approach_gap` before the first contact
+  double approach_gap = 3e-3;     // m
+  double dwell_time = 0.0;        // s between the approach and the close
+  double close_speed = 0.1;       // m/s of each finger's servo ramp
+  double close_time = 0.3;        // s at most; the close ends earlier once the fingers have stopped
+  double lift_height = 0.1;       // m, straight up in the world
+  double lift_speed = 0.24;       // m/s
+  double hold_time = 0.5;         // s at most; ends earlier once the object rests in the hand
+  bool early_stop = true;         // end closes and holds once decided
+  double slip_limit = 0.01;       // m of object motion in the hand during lift and hold
+  double unstable_penetration = 5e-3;  // m: deeper means the run is unstable
+  double finger_mass = 0.05;      // kg each
+  double sample_spacing = 2e-3;   // m between contact sample points
+  double field_cell = 0.5e-3;     // m, signed distance field spacing
+  ContactMaterial finger_object, object_table, object_object;  // friction set from the scene
+  SimulationSettings();
+};
+
+struct GraspRecord {
+  Outcome outcome = Outcome::unstable;
+  std::string end_reason;
+  Eigen::Isometry3d X_GO_before = Eigen::Isometry3d::Identity();  // object in the gripper frame, before the close
+  Eigen::Isometry3d X_GO_after = Eigen::Isometry3d::Identity();   // at the end
+  double interference = 0;    // eq. 4: sum over neighbours of position change (m) + rotation (rad)
+  double slip = 0;            // m, object motion in the hand from the end of the close to the end
+  double lift_gain = 0;       // m, object height gained
+  std::vector<ContactSample> object_contacts;  // at the end, forces on the object
+  std::vector<int> contact_finger;             // per contact: 0 right, 1 left, -1 other (table, base, ...)
+  double sim_time = 0;
+  std::size_t steps = 0;
+  double wall_ms = 0;
+  double max_penetration = 0;
+  bool touching_right = false, touching_left = false;
+};
+
+// Built once per scene and gripper (signed distance fields and sample points), then used for many grasps; one per
+// thread (simulate() is not reentrant on one instance).
+class GraspSimulator {
+ public:
+  GraspSimulator(const Scene& scene, const Gripper& gripper, const SimulationSettings& settings,
+                 double interference_limit);
+  ~GraspSimulator();
+  GraspRecord simulate(const Eigen::Isometry3d& X_WG) const;  // the grasp's TCP pose in the world
+
+ private:
+  struct Shared;
+  std::shared_ptr<const Shared> shared_;
+};
+
+}  // namespace glab

@@ -1,0 +1,129 @@
+// Simulation benchmark (not a test): one line per scenario, medians, one core.
+//   scenario=reference     the reference grasp of ../shared/reference/physics-measurements.md: a 48-segment cylinder
+//                          (r 20 mm, h 60 mm, 0.1 kg), box fingers 100 x 20 x 25 mm at 30 N, opening 60 mm, the full
+//                          1.517 s script; grasp 0 nominal, the rest offset by +-3 mm (x, y) and +-5 mm (z).
+//   scenario=rotorcap-side planned side grasps of the rotorcap with the default finger, GripperLab's protocol
+//                          (kinematic approach to 3 mm before contact, early end of close and hold).
+// Usage: simulation_bench [N=100] [scenario=all|reference|rotorcap-side]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <random>
+#include <string>
+
+#include "geometry/objects.hpp"
+#include "sim/grasp_planner.hpp"
+#include "sim/grasp_simulator.hpp"
+
+namespace {
+
+using namespace glab;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+void report(const char* name, const std::vector<GraspRecord>& records) {
+  std::vector<double> ms, steps, slip;
+  std::map<std::string, int> outcomes;
+  double pen = 0;
+  int success = 0;
+  for (const auto& r : records) {
+    ms.push_back(r.wall_ms);
+    steps.push_back(static_cast<double>(r.steps));
+    outcomes[outcome_name(r.outcome)]++;
+    success += r.outcome == Outcome::success;
+    if (r.outcome == Outcome::success) slip.push_back(r.slip);
+    pen = std::max(pen, r.max_penetration);
+  }
+  const double creep = slip.empty() ? 0 : *std::max_element(slip.begin(), slip.end());
+  std::printf("scenario=%s ms_per_grasp_median=%.1f success=%d/%zu steps_median=%.0f creep_max_mm=%.4f "
+              "penetration_max_mm=%.3f outcomes=",
+              name, median(ms), success, records.size(), median(steps), creep * 1e3, pen * 1e3);
+  for (const auto& [k, v] : outcomes) std::printf("%s:%d,", k.c_str(), v);
+  std::printf("\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto eq = a.find('=');
+    if (eq != std::string::npos) args[a.substr(0, eq)] = a.substr(eq + 1);
+  }
+  const int n = args.count("N") ? std::atoi(args["N"].c_str()) : 100;
+  const std::string which = args.count("scenario") ? args["scenario"] : "all";
+
+  if (which == "all" || which == "reference") {
+    SceneObject cyl;
+    cyl.name = "cylinder";
+    cyl.mesh = std::make_shared<const TriangleMesh>(resolve_object("cylinder").mesh);
+    Scene scene = builtin_scene("table", cyl);
+    scene.target.X_WO = Eigen::Isometry3d::Identity();  // standing, base on the table
+    Gripper g;
+    g.design.length = 0.1;
+    g.design.width = 0.02;
+    g.design.depth = 0.025;
+    g.design.tcp_offset = 0.03;
+    g.design.jawdist = 0;
+    g.design.stroke = 0.06;
+    g.design.force = 30;
+    g.base.size = Eigen::Vector3d(0.15, 0.04, 0.05);
+    SimulationSettings s;
+    s.settle_time = 0.05;
+    s.standoff = 0.08;
+    s.approach_speed = 0.4;
+    s.kinematic_approach = false;
+    s.dwell_time = 0.05;
+    s.close_time = 0.3;
+    s.early_stop = false;
+    s.hold_time = 0.5;
+    if (args.count("step")) s.step = std::atof(args["step"].c_str());
+    if (args.count("k")) s.finger_object.stiffness = std::atof(args["k"].c_str());
+    if (args.count("c")) s.finger_object.dissipation = std::atof(args["c"].c_str());
+    const GraspSimulator sim(scene, g, s, 10);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<GraspRecord> records;
+    for (int k = 0; k < n; ++k) {
+      Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+      X_WG.linear().col(0) = Eigen::Vector3d::UnitY();  // closing along y
+      X_WG.linear().col(1) = Eigen::Vector3d::UnitZ();
+      X_WG.linear().col(2) = Eigen::Vector3d::UnitX();  // approaching along +x
+      X_WG.translation() << (k ? 0.003 * u(rng) : 0), (k ? 0.003 * u(rng) : 0), 0.03 + (k ? 0.005 * u(rng) : 0);
+      records.push_back(sim.simulate(X_WG));
+      if (args.count("verbose"))
+        std::printf("  grasp %d: %s (%s) t=%.3f steps=%zu slip=%.5f lift=%.4f pen=%.3fmm contacts=%zu ms=%.1f\n", k,
+                    outcome_name(records.back().outcome), records.back().end_reason.c_str(), records.back().sim_time,
+                    records.back().steps, records.back().slip, records.back().lift_gain,
+                    records.back().max_penetration * 1e3, records.back().object_contacts.size(), records.back().wall_ms);
+    }
+    report("reference", records);
+  }
+  if (which == "all" || which == "rotorcap-side") {
+    SceneObject cap;
+    cap.name = "rotorcap";
+    cap.mesh = std::make_shared<const TriangleMesh>(resolve_object("rotorcap").mesh);
+    const Scene scene = builtin_scene("rotor", cap);
+    const Gripper g;
+    PlannerSettings ps;
+    ps.target_count = static_cast<std::size_t>(n);
+    const GraspPlan plan = plan_grasps(scene, g, builtin_task("side"), ps);
+    const GraspSimulator sim(scene, g, SimulationSettings{}, 10);
+    std::vector<GraspRecord> records;
+    for (const auto& t : plan.filtered_targets) {
+      records.push_back(sim.simulate(scene.target.X_WO * t.X_OG));
+      if (args.count("verbose"))
+        std::printf("  grasp %llu: %s (%s) t=%.3f steps=%zu ms=%.1f\n", static_cast<unsigned long long>(t.index),
+                    outcome_name(records.back().outcome), records.back().end_reason.c_str(), records.back().sim_time,
+                    records.back().steps, records.back().wall_ms);
+    }
+    report("rotorcap-side", records);
+  }
+  return 0;
+}
