@@ -117,13 +117,16 @@ double SignedDistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d* 
   const double c00 = c000 + u * (c100 - c000), c10 = c010 + u * (c110 - c010);
   const double c01 = c001 + u * (c101 - c001), c11 = c011 + u * (c111 - c011);
   const double c0 = c00 + v * (c10 - c00), c1 = c01 + v * (c11 - c01);
-  if (gradient) {
+  const double d = c0 + w * (c1 - c0);
+  if (gradient && d >= 0) {
+    gradient->setZero();  // callers need the direction only inside; skipping it outside halves a lookup's cost
+  } else if (gradient) {
     const double dx0 = (c100 - c000) + v * ((c110 - c010) - (c100 - c000));
     const double dx1 = (c101 - c001) + v * ((c111 - c011) - (c101 - c001));
     const double dy0 = c10 - c00, dy1 = c11 - c01;
     *gradient = Eigen::Vector3d(dx0 + w * (dx1 - dx0), dy0 + w * (dy1 - dy0), c1 - c0) / cell_;
   }
-  return c0 + w * (c1 - c0);
+  return d;
 }
 
 }  // namespace glab

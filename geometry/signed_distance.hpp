@@ -16,7 +16,8 @@ class SignedDistanceField {
   // `cell` the node spacing (m), `band` the half-width of the exact zone (m). The mesh must be watertight.
   static SignedDistanceField build(const TriangleMesh& mesh, double cell, double band);
 
-  // Distance at p (mesh frame); outside the grid, +band. With `gradient`, also its gradient (zero outside).
+  // Distance at p (mesh frame); outside the grid, +band. With `gradient`, also its gradient where the distance is
+  // negative (zero elsewhere: contact needs directions inside only).
   double distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
 
   double cell() const { return cell_; }

@@ -14,16 +14,19 @@ struct ContactGeometry {
   std::vector<Eigen::Vector3d> points;  // body frame
   double point_area = 0;                // m^2 per point
   std::shared_ptr<const SignedDistanceField> field;  // null: only its points are tested
+  Eigen::Vector3d field_centre = Eigen::Vector3d::Zero();  // a sphere holding the field's grid, for culling
+  double field_radius = 0;
   // Sample points about `spacing` apart (a low-discrepancy sequence over the area) and a field of cell `cell`.
   static ContactGeometry make(const TriangleMesh& mesh, double spacing, double cell, bool with_field = true);
 };
 
 struct ContactMaterial {
   double stiffness = 1e9;    // k, N/m^3 (pressure per metre of depth)
+  double stiffening = 2e-3;  // d0, m: the law is k w d (1 + d/d0), so few points carrying a load (an edge) stiffen
   double dissipation = 1.0;  // c, s/m; the damping it adds grows with force: c f_n h / m_finger must stay well below 2
   double friction = 0.5;     // mu
   double bristle_stiffness = 2e8;  // N/m^3 (tangential pressure per metre of stretch)
-  double bristle_damping = 2e3;    // N s/m^3
+  double bristle_damping = 1.5e5;  // N s/m^3: damps a held object's ringing (about 0.3 of critical) yet c h / m << 2
 };
 
 // One contact point at the end of a step, for records and wrench spaces.

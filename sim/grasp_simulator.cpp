@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <sstream>
-#include <cstdlib>
 
 #include "geometry/collision.hpp"
 #include "geometry/errors.hpp"
@@ -32,10 +29,14 @@ SimulationSettings::SimulationSettings() {
   finger_object.friction = 0.11;
   object_table.friction = 0.26;
   object_table.stiffness = 2e8;  // broad flat contacts: softer keeps the explicit step stable (K = k A)
+  object_table.stiffening = 0.2e-3;
   object_table.bristle_stiffness = 5e7;
+  object_table.bristle_damping = 5e4;
   object_object.friction = 0.4;
   object_object.stiffness = 2e8;
+  object_object.stiffening = 0.2e-3;
   object_object.bristle_stiffness = 5e7;
+  object_object.bristle_damping = 5e4;
 }
 
 namespace {
@@ -156,7 +157,8 @@ struct GraspSimulator::Shared {
   FingerPair closed_pair;  // finger meshes in their frames; placement comes from the sliders
   TriangleMesh base_mesh;
   ContactGeometry target, base, right, left;
-  std::vector<ContactGeometry> neighbours;  // one per neighbour (they may differ)
+  ContactGeometry target_on_table;               // coarser points against the table
+  std::vector<ContactGeometry> neighbours, neighbours_on_table;  // one per neighbour (they may differ)
   std::vector<ContactGeometry> obstacles;
   std::vector<TriangleMesh> obstacle_meshes;
   // Kinematic approach: the open gripper's collision shapes.
@@ -182,11 +184,14 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   shared->closed_pair = make_finger_pair(gripper.design, gripper.design.max_opening());
   shared->base_mesh = transformed(make_box(gripper.base.size), Eigen::Affine3d(gripper.X_GBase().matrix()));  // in G
   shared->target = ContactGeometry::make(*scene.target.mesh, s.sample_spacing, s.field_cell);
+  shared->target_on_table = ContactGeometry::make(*scene.target.mesh, 2 * s.sample_spacing, s.field_cell, false);
   shared->base = ContactGeometry::make(shared->base_mesh, s.sample_spacing * 2, 1e-3);
   shared->right = ContactGeometry::make(shared->closed_pair.right_F, s.sample_spacing, s.field_cell);
   shared->left = ContactGeometry::make(shared->closed_pair.left_L, s.sample_spacing, s.field_cell);
-  for (const auto& n : scene.neighbours)
+  for (const auto& n : scene.neighbours) {
     shared->neighbours.push_back(ContactGeometry::make(*n.mesh, s.sample_spacing, s.field_cell));
+    shared->neighbours_on_table.push_back(ContactGeometry::make(*n.mesh, 2 * s.sample_spacing, s.field_cell, false));
+  }
   for (const auto& o : scene.obstacles) {
     shared->obstacle_meshes.push_back(make_box(o.size));
     shared->obstacles.push_back(ContactGeometry::make(shared->obstacle_meshes.back(), s.sample_spacing * 2, 1e-3));
@@ -222,6 +227,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   path.grasp_W = X_WG.translation();
   const Eigen::Vector3d approach_W = X_WG.linear().col(2);
   double start_back = set.standoff;
+  bool path_blocked_at_start = false;
   if (set.kinematic_approach) {
     auto free_at = [&](double back) {
       Eigen::Isometry3d X = X_WG;
@@ -237,7 +243,8 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
     };
     // The last contact-free distance walking in from the standoff, to 1 mm, then the gap before it.
     double contact_at = -1;
-    for (double back = set.standoff; back > 0; back -= 5e-3)
+    path_blocked_at_start = !free_at(set.standoff);
+    for (double back = set.standoff; back > 0 && !path_blocked_at_start; back -= 5e-3)
       if (!free_at(back)) {
         contact_at = back;
         break;
@@ -258,6 +265,12 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   path.move_time = start_back / set.approach_speed;
   path.lift_height = set.lift_height;
   path.lift_speed = set.lift_speed;
+
+  if (path_blocked_at_start) {
+    rec.outcome = Outcome::collision;
+    rec.end_reason = "the approach path starts inside an obstacle or object";
+    return rec;
+  }
 
   // The multibody system.
   SimTK::MultibodySystem system;
@@ -302,19 +315,19 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   cmd.speed = set.close_speed;
   SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd));
 
-  auto* contact = new ContactForces(matter, 3e-3);
-  const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target);
+  auto* contact = new ContactForces(matter, 3e-3, set.step);
+  const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table);
   const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right);
   const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left);
   const int b_base = contact->add_body(base.getMobilizedBodyIndex(), &sh.base);
   std::vector<int> gripper_fixed_pairs, object_finger_pairs(2);
   object_finger_pairs[0] = contact->add_pair(b_right, b_target, set.finger_object);
   object_finger_pairs[1] = contact->add_pair(b_left, b_target, set.finger_object);
-  contact->add_pair(b_target, ContactForces::kHalfSpace, set.object_table);
+  const int target_table_pair = contact->add_pair(b_target, ContactForces::kHalfSpace, set.object_table);
   contact->add_pair(b_base, b_target, set.finger_object);
   for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kHalfSpace, set.object_table));
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
-    const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i]);
+    const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i], &sh.neighbours_on_table[i]);
     contact->add_pair(b, ContactForces::kHalfSpace, set.object_table);
     for (int g : {b_right, b_left, b_base}) contact->add_pair(g, b, set.finger_object);
     contact->add_pair(b_target, b, set.object_object);
@@ -339,7 +352,14 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   SimTK::SemiExplicitEulerIntegrator integ(system, set.step);
   integ.initialize(state);
   auto now = [&]() -> const SimTK::State& { return integ.getState(); };
-  auto X_GO = [&]() { return iso(~base.getBodyTransform(now()) * target.getBodyTransform(now())); };
+  // The object in the gripper frame, shifted by the fingers' common sideways offset: slip is measured against the
+  // fingers, which may drift sideways together.
+  auto X_GO = [&]() {
+    Eigen::Isometry3d X = iso(~base.getBodyTransform(now()) * target.getBodyTransform(now()));
+    const double sideways = (right.getOneQ(now(), SimTK::MobilizerQIndex(0)) - left.getOneQ(now(), SimTK::MobilizerQIndex(0))) / 2;
+    X.translation().x() -= sideways;
+    return X;
+  };
   const auto neighbours_before = [&] {
     std::vector<Eigen::Isometry3d> poses;
     for (const auto& n : neighbours) poses.push_back(iso(n.getBodyTransform(now())));
@@ -370,7 +390,14 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
         return false;
       }
     if (contact->max_penetration() > set.unstable_penetration) {
-      stop_reason = "penetration beyond " + std::to_string(set.unstable_penetration * 1e3) + " mm";
+      // An object falling out of the hand lands hard on the (soft) table: that is a drop, not an instability.
+      if (cmd.close_start < now().getTime() && contact->deepest_pair() == target_table_pair) {
+        stop_reason = "the object fell onto the table";
+        stop_outcome = Outcome::dropped;
+        return false;
+      }
+      stop_reason = "penetration beyond " + std::to_string(set.unstable_penetration * 1e3) + " mm (pair " +
+                    std::to_string(contact->deepest_pair()) + ")";
       stop_outcome = Outcome::unstable;
       return false;
     }
@@ -392,24 +419,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   auto never = [] { return false; };
 
   // Settle and approach.
-  if (std::getenv("GLAB_TRACE")) {
-    system.realize(now(), SimTK::Stage::Position);
-    const SimTK::Transform Xr = right.getBodyTransform(now()), Xl = left.getBodyTransform(now());
-    std::fprintf(stderr, "right origin %s x-axis %s z-axis %s\nleft origin %s z-axis %s\n",
-                 (std::ostringstream() << Xr.p()).str().c_str(), (std::ostringstream() << Xr.R().x()).str().c_str(),
-                 (std::ostringstream() << Xr.R().z()).str().c_str(), (std::ostringstream() << Xl.p()).str().c_str(),
-                 (std::ostringstream() << Xl.R().z()).str().c_str());
-  }
-  auto trace_pairs = [&] {
-    if (!std::getenv("GLAB_TRACE")) return false;
-    if (integ.getNumStepsTaken() % 40 == 0) {
-      std::fprintf(stderr, "t=%.3f obj x=%.4f pairs:", now().getTime(), target.getBodyOriginLocation(now())[0]);
-      for (int p = 0; p < 8; ++p) std::fprintf(stderr, " %d", contact->pair_touching(p) ? 1 : 0);
-      std::fprintf(stderr, "\n");
-    }
-    return false;
-  };
-  if (!run_until(path.t_move + path.move_time + set.dwell_time, trace_pairs)) return finish(stop_outcome, stop_reason);
+  if (!run_until(path.t_move + path.move_time + set.dwell_time, never)) return finish(stop_outcome, stop_reason);
   rec.X_GO_before = X_GO();
   // Close until the fingers stop (speed < 1 mm/s for 10 steps) or close_time runs out.
   cmd.close_start = now().getTime();
@@ -420,14 +430,6 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
       if (!step()) return false;
       const double ur = right.getOneU(now(), SimTK::MobilizerUIndex(0)), ul = left.getOneU(now(), SimTK::MobilizerUIndex(0));
       still = (std::abs(ur) < 1e-3 && std::abs(ul) < 1e-3 && now().getTime() > cmd.close_start + 0.02) ? still + 1 : 0;
-      if (std::getenv("GLAB_TRACE") && (integ.getNumStepsTaken() % 40 == 0 || now().getTime() > 0.398))
-        std::fprintf(stderr, "t=%.3f qr=%.5f qL=%.5f ur=%.4f touchR=%d touchL=%d obj=(%.4f %.4f %.4f) base=(%.4f %.4f %.4f)\n",
-                     now().getTime(), right.getOneQ(now(), SimTK::MobilizerQIndex(0)),
-                     left.getOneQ(now(), SimTK::MobilizerQIndex(0)), ur, contact->pair_touching(object_finger_pairs[0]),
-                     contact->pair_touching(object_finger_pairs[1]), target.getBodyOriginLocation(now())[0],
-                     target.getBodyOriginLocation(now())[1], target.getBodyOriginLocation(now())[2],
-                     base.getBodyOriginLocation(now())[0], base.getBodyOriginLocation(now())[1],
-                     base.getBodyOriginLocation(now())[2]);
       if (set.early_stop && still >= 10) return true;
     }
     return true;
@@ -445,11 +447,18 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   const double lift_end = path.lift_start + set.lift_height / set.lift_speed;
   if (!run_until(lift_end, never)) return finish(stop_outcome, stop_reason);
   Eigen::Isometry3d last = X_GO();
+  // Creep is drift, not the elastic settling of the bristles when the lift stops: measured from 50 ms into the hold.
+  Eigen::Isometry3d X_GO_settled = last;
+  bool settled_mark = false;
   int resting = 0;
   const double hold_end = lift_end + set.hold_time;
   bool rested = false;
   if (!run_until(hold_end, [&] {
         const Eigen::Isometry3d cur = X_GO();
+        if (!settled_mark && now().getTime() >= lift_end + 0.05) {
+          X_GO_settled = cur;
+          settled_mark = true;
+        }
         resting = (cur.translation() - last.translation()).norm() < 1e-7 ? resting + 1 : 0;
         last = cur;
         rested = set.early_stop && now().getTime() > lift_end + 0.05 && resting >= 40;
@@ -459,6 +468,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
 
   rec.X_GO_after = X_GO();
   rec.slip = (rec.X_GO_after.translation() - X_GO_closed.translation()).norm();
+  rec.hold_creep = settled_mark ? (rec.X_GO_after.translation() - X_GO_settled.translation()).norm() : 0.0;
   rec.lift_gain = iso(target.getBodyTransform(now())).translation().z() - z_target0;
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
     const Eigen::Isometry3d after = iso(neighbours[i].getBodyTransform(now()));

@@ -38,7 +38,7 @@ struct SimulationSettings {
   double slip_limit = 0.01;       // m of object motion in the hand during lift and hold
   double unstable_penetration = 5e-3;  // m: deeper means the run is unstable
   double finger_mass = 0.05;      // kg each
-  double sample_spacing = 2e-3;   // m between contact sample points
+  double sample_spacing = 2.5e-3; // m between contact sample points
   double field_cell = 0.5e-3;     // m, signed distance field spacing
   ContactMaterial finger_object, object_table, object_object;  // friction set from the scene
   SimulationSettings();
@@ -51,6 +51,7 @@ struct GraspRecord {
   Eigen::Isometry3d X_GO_after = Eigen::Isometry3d::Identity();   // at the end
   double interference = 0;    // eq. 4: sum over neighbours of position change (m) + rotation (rad)
   double slip = 0;            // m, object motion in the hand from the end of the close to the end
+  double hold_creep = 0;      // m, object drift in the hand during the hold, from 50 ms after the lift stopped
   double lift_gain = 0;       // m, object height gained
   std::vector<ContactSample> object_contacts;  // at the end, forces on the object
   std::vector<int> contact_finger;             // per contact: 0 right, 1 left, -1 other (table, base, ...)

@@ -25,10 +25,14 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
  public:
   static constexpr int kHalfSpace = -1;  // body index for the table
 
-  ContactForces(const SimTK::SimbodyMatterSubsystem& matter, double skin) : matter_(matter), skin_(skin) {}
+  // `skin`: candidate distance (m); `step`: the integrator's fixed step (s), for the refresh interval.
+  ContactForces(const SimTK::SimbodyMatterSubsystem& matter, double skin, double step)
+      : matter_(matter), skin_(skin), step_(step) {}
 
   // Bodies by their mobilized-body index; returns the handle used in pairs.
-  int add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry);
+  // `table_geometry` (coarser points) is what touches the table; by default the body's own.
+  int add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry,
+               const ContactGeometry* table_geometry = nullptr);
   // A pair; body_b may be kHalfSpace. Returns the pair index.
   int add_pair(int body_a, int body_b, const ContactMaterial& material);
 
@@ -39,6 +43,7 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
 
   std::vector<ContactSample> contacts(const SimTK::State& state) const;  // evaluates at `state`
   double max_penetration() const { return max_depth_; }                  // since reset()
+  int deepest_pair() const { return deepest_pair_; }
   bool pair_touching(int pair) const;                                   // at the last evaluation
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
@@ -48,7 +53,9 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
  private:
   struct Body {
     SimTK::MobilizedBodyIndex mobod;
+    const SimTK::MobilizedBody* mob;
     const ContactGeometry* geometry;
+    const ContactGeometry* table_geometry;
   };
   struct Side {  // points of `from` tested against `into`
     int from, into;
@@ -63,16 +70,18 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     std::vector<Side> sides;
     mutable bool touching = false;
   };
-  template <typename Visit>
-  void evaluate(const SimTK::State& state, Visit&& visit) const;
+  // Forces at `state`: added to `body_forces` and/or listed in `samples` (either may be null).
+  void evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
+                std::vector<ContactSample>* samples) const;
   void refresh_skin(const SimTK::State& state);
 
   const SimTK::SimbodyMatterSubsystem& matter_;
-  double skin_;
+  double skin_, step_;
   std::vector<Body> bodies_;
   std::vector<Pair> pairs_;
   int commits_ = 0;
   mutable double max_depth_ = 0;
+  mutable int deepest_pair_ = -1;
 };
 
 }  // namespace glab

@@ -4,11 +4,13 @@
 //                          1.517 s script; grasp 0 nominal, the rest offset by +-3 mm (x, y) and +-5 mm (z).
 //   scenario=rotorcap-side planned side grasps of the rotorcap with the default finger, GripperLab's protocol
 //                          (kinematic approach to 3 mm before contact, early end of close and hold).
-// Usage: simulation_bench [N=100] [scenario=all|reference|rotorcap-side]
+// Usage: simulation_bench [N=100] [scenario=all|reference|rotorcap-side] [peer=PATH/grasp_mj]
+// tests/bench/run_simulation_bench.sh builds the MuJoCo peer from ../shared when libmujoco-dev is installed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <random>
 #include <string>
@@ -36,7 +38,7 @@ void report(const char* name, const std::vector<GraspRecord>& records) {
     steps.push_back(static_cast<double>(r.steps));
     outcomes[outcome_name(r.outcome)]++;
     success += r.outcome == Outcome::success;
-    if (r.outcome == Outcome::success) slip.push_back(r.slip);
+    if (r.outcome == Outcome::success) slip.push_back(r.hold_creep);
     pen = std::max(pen, r.max_penetration);
   }
   const double creep = slip.empty() ? 0 : *std::max_element(slip.begin(), slip.end());
@@ -86,6 +88,7 @@ int main(int argc, char** argv) {
     if (args.count("step")) s.step = std::atof(args["step"].c_str());
     if (args.count("k")) s.finger_object.stiffness = std::atof(args["k"].c_str());
     if (args.count("c")) s.finger_object.dissipation = std::atof(args["c"].c_str());
+    if (args.count("spacing")) s.sample_spacing = std::atof(args["spacing"].c_str());
     const GraspSimulator sim(scene, g, s, 10);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -104,6 +107,26 @@ int main(int argc, char** argv) {
                     records.back().max_penetration * 1e3, records.back().object_contacts.size(), records.back().wall_ms);
     }
     report("reference", records);
+    // The MuJoCo peer in the same run (peer=PATH to its grasp_mj, built from ../shared/peers/mujoco-ode).
+    if (args.count("peer")) {
+      const std::string cmd = args["peer"] + " N=" + std::to_string(n) + " 2>&1";
+      double peer_ms = -1;
+      if (FILE* pipe = popen(cmd.c_str(), "r")) {
+        char line[4096];
+        while (std::fgets(line, sizeof line, pipe))
+          if (const char* at = std::strstr(line, "mean_ms_per_grasp=")) peer_ms = std::atof(at + 18);
+        pclose(pipe);
+      }
+      std::vector<double> ms;
+      for (const auto& r : records) ms.push_back(r.wall_ms);
+      double mean = 0;
+      for (double m : ms) mean += m / static_cast<double>(ms.size());
+      if (peer_ms > 0)
+        std::printf("peer=mujoco ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f\n", peer_ms, mean,
+                    mean / peer_ms);
+      else
+        std::printf("peer=mujoco unavailable (%s did not run)\n", args["peer"].c_str());
+    }
   }
   if (which == "all" || which == "rotorcap-side") {
     SceneObject cap;

@@ -1,0 +1,94 @@
+// Physical validation of the grasp simulation against expectations from physics (not from other simulators).
+#include "sim/grasp_simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include "geometry/objects.hpp"
+
+namespace glab {
+namespace {
+
+// The reference grasp of physics-measurements.md: a 0.1 kg cylinder standing on the table, box fingers at 30 N, a side
+// grasp at mid-height, the full fixed script.
+struct Reference {
+  Scene scene;
+  Gripper gripper;
+  SimulationSettings settings;
+  Reference() {
+    SceneObject cyl;
+    cyl.name = "cylinder";
+    cyl.mesh = std::make_shared<const TriangleMesh>(resolve_object("cylinder").mesh);
+    scene = builtin_scene("table", cyl);
+    scene.target.X_WO = Eigen::Isometry3d::Identity();
+    gripper.design.width = 0.02;
+    gripper.design.depth = 0.025;
+    gripper.design.tcp_offset = 0.03;
+    gripper.design.stroke = 0.06;
+    gripper.design.force = 30;
+    gripper.base.size = Eigen::Vector3d(0.15, 0.04, 0.05);
+    settings.settle_time = 0.05;
+    settings.standoff = 0.08;
+    settings.approach_speed = 0.4;
+    settings.kinematic_approach = false;
+    settings.dwell_time = 0.05;
+    settings.early_stop = false;
+  }
+  static Eigen::Isometry3d side_grasp(double z = 0.03) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear().col(0) = Eigen::Vector3d::UnitY();
+    X.linear().col(1) = Eigen::Vector3d::UnitZ();
+    X.linear().col(2) = Eigen::Vector3d::UnitX();
+    X.translation() << 0, 0, z;
+    return X;
+  }
+  GraspRecord run(const Eigen::Isometry3d& X_WG) const { return GraspSimulator(scene, gripper, settings, 10).simulate(X_WG); }
+};
+
+TEST(GraspSimulator, ReferenceGraspHoldsInForceBalance) {
+  const Reference ref;
+  const GraspRecord r = ref.run(Reference::side_grasp());
+  ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
+  EXPECT_NEAR(r.lift_gain, 0.1, 0.005);
+  EXPECT_LT(r.max_penetration, 0.5e-3);
+  EXPECT_LT(r.hold_creep, 0.1e-3);
+  EXPECT_GT(r.hold_creep, 0.0);  // a measured drift, not a frozen state
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  int right = 0, left = 0;
+  for (std::size_t i = 0; i < r.object_contacts.size(); ++i) {
+    total += r.object_contacts[i].force_W;
+    right += r.contact_finger[i] == 0;
+    left += r.contact_finger[i] == 1;
+  }
+  EXPECT_GT(right, 0);
+  EXPECT_GT(left, 0);
+  // At rest in the hand the contact forces carry the weight: m g up, within 2 %, and nothing sideways.
+  EXPECT_NEAR(total.z() / (0.1 * 9.81), 1.0, 0.02);
+  EXPECT_LT(total.head<2>().norm(), 0.02 * 0.1 * 9.81);
+}
+
+// Two fingers of force F hold a weight m g by friction when 2 mu F exceeds it: hold at 1.2 m g, drop at 0.8 m g.
+TEST(GraspSimulator, FrictionLimitDecidesHoldOrDrop) {
+  const double mg = 0.1 * 9.81, force = 30;
+  for (const double ratio : {1.2, 0.8}) {
+    Reference ref;
+    ref.scene.friction.finger_object = ratio * mg / (2 * force);
+    const GraspRecord r = ref.run(Reference::side_grasp());
+    if (ratio > 1) {
+      EXPECT_NE(r.outcome, Outcome::dropped) << r.end_reason;
+      EXPECT_GT(r.lift_gain, 0.05);
+    } else {
+      EXPECT_EQ(r.outcome, Outcome::dropped) << r.end_reason;
+      EXPECT_LT(r.lift_gain, 0.05);
+    }
+  }
+}
+
+TEST(GraspSimulator, EmptyAirIsMissed) {
+  const Reference ref;
+  const GraspRecord r = ref.run(Reference::side_grasp(0.2));  // well above the 60 mm cylinder
+  EXPECT_EQ(r.outcome, Outcome::missed) << r.end_reason;
+  EXPECT_LT(r.sim_time, 0.8);  // it ends after the close, without lifting
+}
+
+}  // namespace
+}  // namespace glab
