@@ -15,6 +15,7 @@ target_link_libraries(sim_simbody PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath S
 add_library(sim
   grasp_filter.cpp
   grasp_planner.cpp
+  grasp_quality.cpp
   $<TARGET_OBJECTS:sim_simbody>)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim PUBLIC geometry PRIVATE SimTKsimbody SimTKmath SimTKcommon Threads::Threads gripperlab_warnings)
+target_link_libraries(sim PUBLIC geometry PRIVATE Qhull::qhull_r SimTKsimbody SimTKmath SimTKcommon Threads::Threads gripperlab_warnings)

@@ -16,6 +16,8 @@ struct ContactGeometry {
   std::shared_ptr<const SignedDistanceField> field;  // null: only its points are tested
   Eigen::Vector3d field_centre = Eigen::Vector3d::Zero();  // a sphere holding the field's grid, for culling
   double field_radius = 0;
+  Eigen::Vector3d bound_centre = Eigen::Vector3d::Zero();  // a sphere holding the points: the pair broad phase
+  double bound_radius = 0;
   // Sample points about `spacing` apart (a low-discrepancy sequence over the area) and a field of cell `cell`.
   static ContactGeometry make(const TriangleMesh& mesh, double spacing, double cell, bool with_field = true);
 };

@@ -158,6 +158,8 @@ struct GraspSimulator::Shared {
   TriangleMesh base_mesh;
   ContactGeometry target, base, right, left;
   ContactGeometry target_on_table;               // coarser points against the table
+  Eigen::Vector3d target_com = Eigen::Vector3d::Zero();  // in O
+  double target_radius = 0;                      // largest distance from the centre of mass to the surface
   std::vector<ContactGeometry> neighbours, neighbours_on_table;  // one per neighbour (they may differ)
   std::vector<ContactGeometry> obstacles;
   std::vector<TriangleMesh> obstacle_meshes;
@@ -185,6 +187,9 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   shared->base_mesh = transformed(make_box(gripper.base.size), Eigen::Affine3d(gripper.X_GBase().matrix()));  // in G
   shared->target = ContactGeometry::make(*scene.target.mesh, s.sample_spacing, s.field_cell);
   shared->target_on_table = ContactGeometry::make(*scene.target.mesh, 2 * s.sample_spacing, s.field_cell, false);
+  shared->target_com = compute_mass_properties(*scene.target.mesh).centroid;
+  for (const auto& v : scene.target.mesh->vertices)
+    shared->target_radius = std::max(shared->target_radius, (v - shared->target_com).norm());
   shared->base = ContactGeometry::make(shared->base_mesh, s.sample_spacing * 2, 1e-3);
   shared->right = ContactGeometry::make(shared->closed_pair.right_F, s.sample_spacing, s.field_cell);
   shared->left = ContactGeometry::make(shared->closed_pair.left_L, s.sample_spacing, s.field_cell);
@@ -446,11 +451,12 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   path.lift_start = now().getTime();
   const double lift_end = path.lift_start + set.lift_height / set.lift_speed;
   if (!run_until(lift_end, never)) return finish(stop_outcome, stop_reason);
-  Eigen::Isometry3d last = X_GO();
   // Creep is drift, not the elastic settling of the bristles when the lift stops: measured from 50 ms into the hold.
-  Eigen::Isometry3d X_GO_settled = last;
+  Eigen::Isometry3d X_GO_settled = X_GO();
   bool settled_mark = false;
-  int resting = 0;
+  // At rest: the object moved less than 10 um in the hand over the last 10 ms (1 mm/s), at least 50 ms into the hold.
+  std::vector<Eigen::Vector3d> window;
+  const std::size_t window_steps = static_cast<std::size_t>(std::lround(0.01 / set.step));
   const double hold_end = lift_end + set.hold_time;
   bool rested = false;
   if (!run_until(hold_end, [&] {
@@ -459,9 +465,10 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
           X_GO_settled = cur;
           settled_mark = true;
         }
-        resting = (cur.translation() - last.translation()).norm() < 1e-7 ? resting + 1 : 0;
-        last = cur;
-        rested = set.early_stop && now().getTime() > lift_end + 0.05 && resting >= 40;
+        window.push_back(cur.translation());
+        if (window.size() > window_steps + 1) window.erase(window.begin());
+        rested = set.early_stop && settled_mark && window.size() > window_steps &&
+                 (window.back() - window.front()).norm() < 1e-5;
         return rested;
       }))
     return finish(stop_outcome, stop_reason);
@@ -490,6 +497,37 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   rec.touching_right = contact->pair_touching(object_finger_pairs[0]);
   rec.touching_left = contact->pair_touching(object_finger_pairs[1]);
   const std::string ended = rested ? "the object rests in the hand" : "the hold time ran out";
+  {
+    // Wrench space of the final finger contacts: per finger, up to 6 points spread by farthest-point sampling.
+    std::vector<Eigen::Vector3d> points, normals;
+    for (int finger = 0; finger < 2; ++finger) {
+      std::vector<std::size_t> mine;
+      for (std::size_t i = 0; i < rec.object_contacts.size(); ++i)
+        if (rec.contact_finger[i] == finger) mine.push_back(i);
+      std::vector<std::size_t> chosen;
+      while (!mine.empty() && chosen.size() < 6) {
+        std::size_t best = 0;
+        double best_d = -1;
+        for (std::size_t k = 0; k < mine.size(); ++k) {
+          double d = chosen.empty() ? -static_cast<double>(k) : INFINITY;  // first: the first listed
+          for (std::size_t c : chosen)
+            d = std::min(d, (rec.object_contacts[mine[k]].point_W - rec.object_contacts[c].point_W).norm());
+          if (d > best_d) {
+            best_d = d;
+            best = k;
+          }
+        }
+        chosen.push_back(mine[best]);
+        mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(best));
+      }
+      for (std::size_t c : chosen) {
+        points.push_back(rec.object_contacts[c].point_W);
+        normals.push_back(rec.object_contacts[c].normal_W);
+      }
+    }
+    const Eigen::Vector3d com_W = iso(target.getBodyTransform(now())) * sh.target_com;
+    rec.wrench = grasp_wrench_quality(points, normals, com_W, scene.friction.finger_object, sh.target_radius);
+  }
   if (!rec.touching_right || !rec.touching_left || rec.lift_gain < 0.5 * set.lift_height)
     return finish(Outcome::dropped, "the object is no longer held after the lift");
   if (rec.slip > set.slip_limit) return finish(Outcome::slipped, "the object slid in the hand beyond the slip limit");

@@ -15,6 +15,7 @@
 
 #include "geometry/scene.hpp"
 #include "sim/contact_types.hpp"
+#include "sim/grasp_quality.hpp"
 
 namespace glab {
 
@@ -60,6 +61,7 @@ struct GraspRecord {
   double wall_ms = 0;
   double max_penetration = 0;
   bool touching_right = false, touching_left = false;
+  WrenchQuality wrench;  // of the final finger contacts, for successes (at most 6 spread points per finger)
 };
 
 // Built once per scene and gripper (signed distance fields and sample points), then used for many grasps; one per

@@ -35,7 +35,8 @@ set(GRIPPERLAB_TEST_LIBS sim)
 gripperlab_test(sim_tests
   sim/grasp_filter_test.cpp
   sim/grasp_planner_test.cpp
-  sim/grasp_simulator_test.cpp)
+  sim/grasp_simulator_test.cpp
+  sim/grasp_quality_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests

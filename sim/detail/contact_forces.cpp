@@ -36,9 +36,11 @@ ContactGeometry ContactGeometry::make(const TriangleMesh& mesh, double spacing, 
     g.points.push_back(a + u * (mesh.vertices[t[1]] - a) + v * (mesh.vertices[t[2]] - a));
   }
   g.point_area = area / static_cast<double>(n);
+  const Eigen::AlignedBox3d box = mesh.bounding_box();
+  g.bound_centre = box.center();
+  g.bound_radius = box.diagonal().norm() / 2;
   if (with_field) {
     g.field = std::make_shared<const SignedDistanceField>(SignedDistanceField::build(mesh, cell, std::max(4e-3, 4 * cell)));
-    const Eigen::AlignedBox3d box = mesh.bounding_box();
     g.field_centre = box.center();
     g.field_radius = box.diagonal().norm() / 2 + g.field->band();
   }
@@ -92,7 +94,19 @@ void ContactForces::refresh_skin(const SimTK::State& state) {
       const ContactGeometry& from = half_space ? *A.table_geometry : *A.geometry;
       const SimTK::Transform X_WA = A.mob->getBodyTransform(state);
       std::vector<int> skin;
+      // Broad phase: bodies whose bounding spheres are farther apart than the skin have no candidates.
+      const SimTK::Vec3 centre_W = X_WA * to_simtk(from.bound_centre);
+      bool far = false;
       if (half_space) {
+        far = centre_W[2] - from.bound_radius > skin_;
+      } else {
+        const Body& B = bodies_[s.into];
+        const SimTK::Vec3 other_W = B.mob->getBodyTransform(state) * to_simtk(B.geometry->bound_centre);
+        far = (centre_W - other_W).norm() > from.bound_radius + B.geometry->bound_radius + skin_;
+      }
+      if (far) {
+        // no candidates
+      } else if (half_space) {
         // Height above the table without transforming every point: z = (R^T e_z) . p + p_z.
         const SimTK::Vec3 up_A = ~X_WA.R() * SimTK::Vec3(0, 0, 1);
         const double z0 = X_WA.p()[2];
@@ -110,10 +124,10 @@ void ContactForces::refresh_skin(const SimTK::State& state) {
             skin.push_back(static_cast<int>(i));
         }
       }
-      // Points leaving the skin are not touching; their anchors lapse.
+      // Points leaving the skin are not touching; their anchors lapse. Only old skin points can hold an anchor.
       std::vector<char> keep(from.points.size(), 0);
       for (int i : skin) keep[i] = 1;
-      for (std::size_t i = 0; i < keep.size(); ++i)
+      for (int i : s.skin)
         if (!keep[i]) s.stuck[i] = 0;
       s.skin = std::move(skin);
     }

@@ -64,6 +64,7 @@ TEST(GraspSimulator, ReferenceGraspHoldsInForceBalance) {
   // At rest in the hand the contact forces carry the weight: m g up, within 2 %, and nothing sideways.
   EXPECT_NEAR(total.z() / (0.1 * 9.81), 1.0, 0.02);
   EXPECT_LT(total.head<2>().norm(), 0.02 * 0.1 * 9.81);
+  EXPECT_GT(r.wrench.epsilon, 0.0);  // pad contacts on both sides resist every wrench
 }
 
 // Two fingers of force F hold a weight m g by friction when 2 mu F exceeds it: hold at 1.2 m g, drop at 0.8 m g.

@@ -1,0 +1,30 @@
+// Grasp wrench space quality (paper Section 4.4; Ferrari-Canny): the convex hull of the unit contact wrenches.
+// Each contact's friction cone is discretised into `cone_edges` forces of unit normal component, f = n + mu (cos a t1 +
+// sin a t2); its wrench is (f, (p - c) x f / r), torques scaled by 1/r with r the largest distance from the centre
+// of mass c to the object's surface, so forces and torques are comparable. The origin is added to the hull (as the
+// original implementation did). epsilon is the radius of the largest ball about the origin inside the hull (0 when
+// the grasp cannot resist some wrench), volume the hull's 6-D volume.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace glab {
+
+struct WrenchQuality {
+  double epsilon = 0;
+  double volume = 0;
+};
+
+// `normals_in`: unit normals pointing into the object (the direction a contact pushes it).
+WrenchQuality grasp_wrench_quality(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<Eigen::Vector3d>& normals_in, const Eigen::Vector3d& centre_of_mass,
+                                   double mu, double r, int cone_edges = 10);
+
+// The wrenches above, for tests and plots.
+std::vector<Eigen::Matrix<double, 6, 1>> contact_wrenches(const std::vector<Eigen::Vector3d>& points,
+                                                          const std::vector<Eigen::Vector3d>& normals_in,
+                                                          const Eigen::Vector3d& centre_of_mass, double mu, double r,
+                                                          int cone_edges = 10);
+
+}  // namespace glab

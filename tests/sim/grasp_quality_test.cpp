@@ -1,0 +1,80 @@
+#include "sim/grasp_quality.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+namespace glab {
+namespace {
+
+// Two fingers with three contacts each on a box of half-width 0.02 m, as a pad grasp leaves them.
+void pad_grasp(std::vector<Eigen::Vector3d>& p, std::vector<Eigen::Vector3d>& n) {
+  for (double side : {-1.0, 1.0})
+    for (const Eigen::Vector2d& yz : {Eigen::Vector2d(0.005, 0.006), Eigen::Vector2d(-0.006, 0.003), Eigen::Vector2d(0.0, -0.007)}) {
+      p.emplace_back(side * 0.02, yz.x(), yz.y());
+      n.emplace_back(-side, 0, 0);  // into the object
+    }
+}
+
+TEST(GraspQuality, TwoPointContactsOnOneAxisCannotResistTheAxialTorque) {
+  // By hand: every wrench has zero torque about x, so no ball about the origin fits: epsilon = 0.
+  const WrenchQuality q = grasp_wrench_quality({{-0.02, 0, 0}, {0.02, 0, 0}}, {{1, 0, 0}, {-1, 0, 0}},
+                                               Eigen::Vector3d::Zero(), 0.5, 0.02);
+  EXPECT_EQ(q.epsilon, 0.0);
+  // Nor can a frictionless pad grasp resist sideways forces.
+  std::vector<Eigen::Vector3d> p, n;
+  pad_grasp(p, n);
+  EXPECT_EQ(grasp_wrench_quality(p, n, Eigen::Vector3d::Zero(), 0.0, 0.02).epsilon, 0.0);
+}
+
+TEST(GraspQuality, PadGraspHasForceClosureAndItsBallFitsEveryDirection) {
+  std::vector<Eigen::Vector3d> p, n;
+  pad_grasp(p, n);
+  const double mu = 0.5, r = 0.03;
+  const WrenchQuality q = grasp_wrench_quality(p, n, Eigen::Vector3d::Zero(), mu, r);
+  ASSERT_GT(q.epsilon, 0.0);
+  EXPECT_GT(q.volume, 0.0);
+  // The ball of radius epsilon lies inside the hull: the hull's support in every direction is at least epsilon, and
+  // sideways (a pure tangential force) it is at most mu (the cone's reach).
+  const auto w = contact_wrenches(p, n, Eigen::Vector3d::Zero(), mu, r);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  double lowest = INFINITY;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Eigen::Matrix<double, 6, 1> u;
+    for (int k = 0; k < 6; ++k) u[k] = g(rng);
+    u.normalize();
+    double h = 0;
+    for (const auto& wi : w) h = std::max(h, u.dot(wi));
+    lowest = std::min(lowest, h);
+  }
+  EXPECT_GE(lowest, q.epsilon - 1e-12);
+  EXPECT_LE(q.epsilon, mu);
+}
+
+TEST(GraspQuality, InvariantToMovingTheWholeGraspAndGrowsWithFriction) {
+  std::vector<Eigen::Vector3d> p, n;
+  pad_grasp(p, n);
+  const WrenchQuality base = grasp_wrench_quality(p, n, Eigen::Vector3d::Zero(), 0.3, 0.03);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.1, -0.2, 0.3);
+  std::vector<Eigen::Vector3d> p2, n2;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p2.push_back(R * p[i] + t);
+    n2.push_back(R * n[i]);
+  }
+  // Translation leaves every wrench as it was: exactly invariant.
+  std::vector<Eigen::Vector3d> p_shifted;
+  for (const auto& x : p) p_shifted.push_back(x + t);
+  const WrenchQuality shifted = grasp_wrench_quality(p_shifted, n, t, 0.3, 0.03);
+  EXPECT_NEAR(shifted.epsilon, base.epsilon, 1e-12);
+  // A rotation turns the 10-edge cones' edges against the grasp: equal up to the polygon's deviation from the round
+  // cone, 1 - cos(pi / 10) = 4.9 %.
+  const WrenchQuality moved = grasp_wrench_quality(p2, n2, t, 0.3, 0.03);
+  EXPECT_NEAR(moved.epsilon / base.epsilon, 1.0, 1 - std::cos(3.14159265358979 / 10));
+  EXPECT_GT(grasp_wrench_quality(p, n, Eigen::Vector3d::Zero(), 0.6, 0.03).epsilon, base.epsilon);
+}
+
+}  // namespace
+}  // namespace glab
