@@ -64,8 +64,9 @@ struct GraspRecord {
   WrenchQuality wrench;  // of the final finger contacts, for successes (at most 6 spread points per finger)
 };
 
-// Built once per scene and gripper (signed distance fields and sample points), then used for many grasps; one per
-// thread (simulate() is not reentrant on one instance).
+// Built once per scene and gripper (signed distance fields and sample points), then used for many grasps.
+// simulate() builds its own Simbody system each call and only reads the shared data, so one instance serves many
+// threads at once.
 class GraspSimulator {
  public:
   GraspSimulator(const Scene& scene, const Gripper& gripper, const SimulationSettings& settings,

@@ -17,8 +17,8 @@ namespace glab {
 namespace {
 
 struct PlanArgs {
-  std::string object, task = "all", scene = "auto", unit = "m", out;
-  DesignArgs design;
+  ContextArgs context;
+  std::string out;
   std::size_t targets = 100;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -38,7 +38,18 @@ nlohmann::json grasp_json(const Grasp& g) {
           {"status", g.collides ? "collision" : "target"}};
 }
 
-void run(const PlanArgs& args) {
+}  // namespace
+
+void add_context_options(CLI::App& cmd, ContextArgs& args) {
+  cmd.add_option("--object", args.object, "Built-in object (rotorcap, cylinder, box, housing) or mesh file")
+      ->required();
+  cmd.add_option("--unit", args.unit, "Unit of a mesh file's coordinates: m, cm, mm, um, in")->capture_default_str();
+  cmd.add_option("--task", args.task, "all, top, side, or a task YAML file")->capture_default_str();
+  cmd.add_option("--scene", args.scene, "auto, rotor, belt, table, or a scene YAML file")->capture_default_str();
+  add_design_options(cmd, args.design);
+}
+
+LoadedContext load_context(const ContextArgs& args) {
   LoadOptions mesh_options;
   mesh_options.unit_scale = unit_scale_from_name(args.unit, "--unit");
   const ResolvedObject obj = resolve_object(args.object, mesh_options);
@@ -48,11 +59,23 @@ void run(const PlanArgs& args) {
   SceneObject target;
   target.name = obj.name;
   target.mesh = std::make_shared<const TriangleMesh>(obj.mesh);
-  const Scene scene = load_scene(args.scene, target, mesh_options);
-  const Task task = load_task(args.task);
-  Gripper gripper;
-  gripper.base = scene.gripper_base;
-  gripper.design = resolve_design(args.design);
+  LoadedContext c;
+  c.object_name = obj.name;
+  c.scene = load_scene(args.scene, target, mesh_options);
+  c.task = load_task(args.task);
+  c.gripper.base = c.scene.gripper_base;
+  c.gripper.design = resolve_design(args.design);
+  return c;
+}
+
+namespace {
+
+void run(const PlanArgs& args) {
+  const LoadedContext ctx = load_context(args.context);
+  const Scene& scene = ctx.scene;
+  const Task& task = ctx.task;
+  const Gripper& gripper = ctx.gripper;
+  const std::string& object_name = ctx.object_name;
 
   PlannerSettings settings;
   settings.target_count = args.targets;
@@ -77,7 +100,7 @@ void run(const PlanArgs& args) {
   if (s.budget_exhausted) stats["dominant_rejection"] = s.dominant_rejection();
 
   if (!args.out.empty()) {
-    nlohmann::json out = {{"object", obj.name}, {"scene", scene.name}, {"task", task.name},
+    nlohmann::json out = {{"object", object_name}, {"scene", scene.name}, {"task", task.name},
                           {"design", design_to_json(gripper.design)}, {"seed", args.seed}, {"stats", stats},
                           {"frame", "object (O); X_WO gives the object in the world"}};
     const Eigen::Quaterniond q(scene.target.X_WO.rotation());
@@ -91,7 +114,7 @@ void run(const PlanArgs& args) {
   if (args.json) {
     std::cout << stats.dump(2) << "\n";
   } else {
-    std::printf("object    %s, scene %s (%zu neighbours, %zu obstacles), task %s, design %s\n", obj.name.c_str(),
+    std::printf("object    %s, scene %s (%zu neighbours, %zu obstacles), task %s, design %s\n", object_name.c_str(),
                 scene.name.c_str(), scene.neighbours.size(), scene.obstacles.size(), task.name.c_str(),
                 gripper.design.name.c_str());
     std::printf("tries     %zu surface points, %.2f s on %d threads\n", s.tries, seconds, settings.threads);
@@ -116,12 +139,7 @@ void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan grasps (sample, verify, filter) for an object, task and design; "
                                              "print the set sizes and why candidates were rejected.");
-  cmd->add_option("--object", args->object, "Built-in object (rotorcap, cylinder, box, housing) or mesh file")
-      ->required();
-  cmd->add_option("--unit", args->unit, "Unit of a mesh file's coordinates: m, cm, mm, um, in")->capture_default_str();
-  cmd->add_option("--task", args->task, "all, top, side, or a task YAML file")->capture_default_str();
-  cmd->add_option("--scene", args->scene, "auto, rotor, belt, table, or a scene YAML file")->capture_default_str();
-  add_design_options(*cmd, args->design);
+  add_context_options(*cmd, args->context);
   cmd->add_option("-n,--targets", args->targets, "Filtered targets wanted")->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();

@@ -108,6 +108,22 @@ TEST(Cli, PlanThatCannotGraspSaysWhy) {
   EXPECT_NE(r.err.find("too_wide"), std::string::npos) << r.err;
 }
 
+TEST(Cli, SimulateCountsEveryOutcome) {
+  const auto dir = test::temp_dir();
+  const CommandResult r = run_gripperlab("simulate --object cylinder --task side -n 3 --threads 2 --json --out " +
+                                         (dir / "s.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  int total = 0;
+  for (const auto& [name, count] : stats["outcomes"].items()) total += count.get<int>();
+  EXPECT_EQ(total, 3);
+  std::ifstream in(dir / "s.json");
+  const auto records = nlohmann::json::parse(in)["records"];
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_TRUE(records[0].contains("X_GO_after"));
+  EXPECT_TRUE(records[0].contains("wrench_epsilon"));
+}
+
 TEST(Cli, InvalidDesignWithJsonSaysValidFalse) {
   const CommandResult r = run_gripperlab("finger --set cut_depth=0.03 --json");
   EXPECT_EQ(r.status, 2);

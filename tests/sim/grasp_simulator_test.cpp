@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/objects.hpp"
+#include "sim/grasp_batch.hpp"
 
 namespace glab {
 namespace {
@@ -89,6 +90,28 @@ TEST(GraspSimulator, EmptyAirIsMissed) {
   const GraspRecord r = ref.run(Reference::side_grasp(0.2));  // well above the 60 mm cylinder
   EXPECT_EQ(r.outcome, Outcome::missed) << r.end_reason;
   EXPECT_LT(r.sim_time, 0.8);  // it ends after the close, without lifting
+}
+
+// Results do not depend on the thread count: bit-identical records for 1 and 2 threads.
+TEST(GraspSimulator, BatchIsBitIdenticalForAnyThreadCount) {
+  Reference ref;
+  ref.settings.hold_time = 0.1;  // short: this is about determinism
+  const GraspSimulator sim(ref.scene, ref.gripper, ref.settings, 10);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Isometry3d X = Reference::side_grasp(0.025 + 0.003 * k);
+    X.translation().y() = 0.002 * (k - 1.5);
+    poses.push_back(X);
+  }
+  const auto one = simulate_grasps(sim, poses, 1);
+  const auto two = simulate_grasps(sim, poses, 2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].outcome, two[i].outcome);
+    EXPECT_EQ(one[i].steps, two[i].steps);
+    EXPECT_TRUE(one[i].X_GO_after.matrix() == two[i].X_GO_after.matrix()) << i;
+    EXPECT_EQ(one[i].wrench.epsilon, two[i].wrench.epsilon);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,148 @@
+// gripperlab simulate: plan grasps, then simulate each one and count the outcomes.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "geometry/errors.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/design_io.hpp"
+#include "sim/grasp_batch.hpp"
+#include "sim/grasp_planner.hpp"
+
+namespace glab {
+namespace {
+
+struct SimulateArgs {
+  ContextArgs context;
+  std::size_t grasps = 100;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string out;
+  bool json = false;
+};
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json pose(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  return {{"position", vec(X.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+void run(const SimulateArgs& args) {
+  const LoadedContext ctx = load_context(args.context);
+  const int threads =
+      args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  PlannerSettings ps;
+  ps.target_count = args.grasps;
+  ps.seed = args.seed;
+  ps.threads = threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GraspPlan plan = plan_grasps(ctx.scene, ctx.gripper, ctx.task, ps);
+  const auto t1 = std::chrono::steady_clock::now();
+  const GraspSimulator simulator(ctx.scene, ctx.gripper, SimulationSettings{}, ctx.task.interference_limit);
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& g : plan.filtered_targets) poses.push_back(ctx.scene.target.X_WO * g.X_OG);
+
+  // Progress on a terminal only; logs stay quiet.
+  const bool tty = ::isatty(STDERR_FILENO);
+  std::mutex print;
+  const auto t2 = std::chrono::steady_clock::now();
+  const auto records = simulate_grasps(simulator, poses, threads, [&](std::size_t done, std::size_t total) {
+    if (!tty) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+    const double rate = static_cast<double>(done) / s;
+    const std::lock_guard<std::mutex> lock(print);
+    std::fprintf(stderr, "\rsimulated %zu/%zu grasps, %.1f/s, ETA %.0f s   ", done, total, rate,
+                 static_cast<double>(total - done) / std::max(rate, 1e-9));
+    if (done == total) std::fprintf(stderr, "\n");
+  });
+  const auto t3 = std::chrono::steady_clock::now();
+
+  std::map<std::string, int> outcomes;
+  std::vector<double> ms;
+  for (const auto& r : records) {
+    outcomes[outcome_name(r.outcome)]++;
+    ms.push_back(r.wall_ms);
+  }
+  std::sort(ms.begin(), ms.end());
+  const double median_ms = ms.empty() ? 0 : ms[ms.size() / 2];
+  nlohmann::json stats = {{"object", ctx.object_name},
+                          {"scene", ctx.scene.name},
+                          {"task", ctx.task.name},
+                          {"design", design_to_json(ctx.gripper.design)},
+                          {"grasps", records.size()},
+                          {"outcomes", outcomes},
+                          {"planning_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                          {"simulation_seconds", std::chrono::duration<double>(t3 - t2).count()},
+                          {"ms_per_grasp_median", median_ms},
+                          {"threads", threads}};
+  if (!args.out.empty()) {
+    nlohmann::json out = stats;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const GraspRecord& r = records[i];
+      nlohmann::json g = {{"index", plan.filtered_targets[i].index},
+                          {"outcome", outcome_name(r.outcome)},
+                          {"end_reason", r.end_reason},
+                          {"X_WG", pose(poses[i])},
+                          {"X_GO_before", pose(r.X_GO_before)},
+                          {"X_GO_after", pose(r.X_GO_after)},
+                          {"interference", r.interference},
+                          {"slip_m", r.slip},
+                          {"lift_gain_m", r.lift_gain},
+                          {"wrench_epsilon", r.wrench.epsilon},
+                          {"wrench_volume", r.wrench.volume},
+                          {"sim_time_s", r.sim_time},
+                          {"steps", r.steps},
+                          {"wall_ms", r.wall_ms},
+                          {"max_penetration_m", r.max_penetration}};
+      for (std::size_t c = 0; c < r.object_contacts.size(); ++c)
+        g["contacts"].push_back({{"point", vec(r.object_contacts[c].point_W)},
+                                 {"normal", vec(r.object_contacts[c].normal_W)},
+                                 {"force", vec(r.object_contacts[c].force_W)},
+                                 {"finger", r.contact_finger[c]}});
+      out["records"].push_back(g);
+    }
+    std::ofstream file(args.out);
+    if (!file) throw InputError(args.out + ": cannot open for writing");
+    file << out.dump(1) << "\n";
+  }
+  if (args.json) {
+    std::cout << stats.dump(2) << "\n";
+    return;
+  }
+  std::printf("object    %s, scene %s, task %s, design %s\n", ctx.object_name.c_str(), ctx.scene.name.c_str(),
+              ctx.task.name.c_str(), ctx.gripper.design.name.c_str());
+  std::printf("grasps    %zu simulated on %d threads in %.1f s (%.0f ms per grasp median, one core each)\n",
+              records.size(), threads, std::chrono::duration<double>(t3 - t2).count(), median_ms);
+  std::printf("outcomes ");
+  for (const auto& [name, count] : outcomes) std::printf(" %s %d", name.c_str(), count);
+  std::printf("\n");
+  if (!args.out.empty()) std::printf("wrote %s\n", args.out.c_str());
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Plan grasps and simulate each one (approach, close, lift, hold); "
+                                                 "print the outcome counts and timing.");
+  add_context_options(*cmd, args->context);
+  cmd->add_option("-n,--grasps", args->grasps, "Filtered targets to simulate")->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  cmd->add_option("--seed", args->seed, "Random seed of the planner")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  cmd->add_option("--out", args->out, "Write every grasp record as JSON");
+  cmd->add_flag("--json", args->json, "Print the statistics as one JSON object");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace glab
