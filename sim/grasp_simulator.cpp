@@ -428,6 +428,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   rec.X_GO_before = X_GO();
   // Close until the fingers stop (speed < 1 mm/s for 10 steps) or close_time runs out.
   cmd.close_start = now().getTime();
+  rec.close_start = cmd.close_start;
   int still = 0;
   const bool closed_early = [&] {
     const double t_end = cmd.close_start + set.close_time;
@@ -449,7 +450,9 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   const Eigen::Isometry3d X_GO_closed = X_GO();
   // Lift, then hold until the object rests in the hand.
   path.lift_start = now().getTime();
+  rec.lift_start = path.lift_start;
   const double lift_end = path.lift_start + set.lift_height / set.lift_speed;
+  rec.hold_start = lift_end;
   if (!run_until(lift_end, never)) return finish(stop_outcome, stop_reason);
   // Creep is drift, not the elastic settling of the bristles when the lift stops: measured from 50 ms into the hold.
   Eigen::Isometry3d X_GO_settled = X_GO();

@@ -56,6 +56,7 @@ struct GraspRecord {
   double lift_gain = 0;       // m, object height gained
   std::vector<ContactSample> object_contacts;  // at the end, forces on the object
   std::vector<int> contact_finger;             // per contact: 0 right, 1 left, -1 other (table, base, ...)
+  double close_start = 0, lift_start = 0, hold_start = 0;  // s, when each phase began
   double sim_time = 0;
   std::size_t steps = 0;
   double wall_ms = 0;

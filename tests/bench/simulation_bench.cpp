@@ -142,9 +142,10 @@ int main(int argc, char** argv) {
     for (const auto& t : plan.filtered_targets) {
       records.push_back(sim.simulate(scene.target.X_WO * t.X_OG));
       if (args.count("verbose"))
-        std::printf("  grasp %llu: %s (%s) t=%.3f steps=%zu ms=%.1f\n", static_cast<unsigned long long>(t.index),
-                    outcome_name(records.back().outcome), records.back().end_reason.c_str(), records.back().sim_time,
-                    records.back().steps, records.back().wall_ms);
+        std::printf("  grasp %llu: %s (%s) close=%.3f lift=%.3f hold=%.3f end=%.3f steps=%zu ms=%.1f\n",
+                    static_cast<unsigned long long>(t.index), outcome_name(records.back().outcome),
+                    records.back().end_reason.c_str(), records.back().close_start, records.back().lift_start,
+                    records.back().hold_start, records.back().sim_time, records.back().steps, records.back().wall_ms);
     }
     report("rotorcap-side", records);
   }

@@ -92,6 +92,30 @@ TEST(GraspSimulator, EmptyAirIsMissed) {
   EXPECT_LT(r.sim_time, 0.8);  // it ends after the close, without lifting
 }
 
+TEST(GraspSimulator, FingerDrivenIntoAFixedObstacleIsCollision) {
+  Reference ref;
+  FixedBox wall;  // in the right finger's path (it sweeps y = 0.03..0.05 along +x)
+  wall.size = Eigen::Vector3d(0.01, 0.03, 0.1);
+  wall.X_WB.translation() << -0.035, 0.04, 0.05;
+  ref.scene.obstacles.push_back(wall);
+  const GraspRecord r = ref.run(Reference::side_grasp());
+  EXPECT_EQ(r.outcome, Outcome::collision) << r.end_reason;
+}
+
+TEST(GraspSimulator, ShovingANeighbourIsInterference) {
+  Reference ref;
+  SceneObject neighbour = ref.scene.target;  // a second cylinder beside the target, in the right finger's path
+  neighbour.X_WO.translation() << 0, 0.046, 0;
+  ref.scene.neighbours.push_back(neighbour);
+  const GraspSimulator sim(ref.scene, ref.gripper, ref.settings, 0.005);  // 5 mm + rad of disturbance allowed
+  const GraspRecord r = sim.simulate(Reference::side_grasp());
+  EXPECT_GT(r.interference, 0.005);  // the neighbour was pushed (measured: 0.16 m + rad)
+  EXPECT_EQ(r.outcome, Outcome::interference) << outcome_name(r.outcome) << ": " << r.end_reason;
+  // With the paper's rotor-scene limit (10) the same grasp is a success: the limit decides, not the physics.
+  const GraspRecord lenient = GraspSimulator(ref.scene, ref.gripper, ref.settings, 10).simulate(Reference::side_grasp());
+  EXPECT_EQ(lenient.outcome, Outcome::success) << lenient.end_reason;
+}
+
 // Results do not depend on the thread count: bit-identical records for 1 and 2 threads.
 TEST(GraspSimulator, BatchIsBitIdenticalForAnyThreadCount) {
   Reference ref;
