@@ -116,6 +116,27 @@ TEST(GraspSimulator, ShovingANeighbourIsInterference) {
   EXPECT_EQ(lenient.outcome, Outcome::success) << lenient.end_reason;
 }
 
+// A 90 deg V groove 8 mm deep cradles a cylinder grasped 4 mm off its centre along the approach: by symmetry the
+// cylinder's axis ends in the groove's centre plane (the TCP plane, z_G = 0). Flat fingers leave it where it was.
+TEST(GraspSimulator, VGrooveCentresAnOffCentreCylinderAndFlatFingersDoNot) {
+  const double offset = 0.004;
+  Eigen::Isometry3d X_WG = Reference::side_grasp();
+  X_WG.translation().x() -= offset;  // the TCP 4 mm short of the axis: the cylinder sits 4 mm deep along +z_G
+  for (const bool groove : {true, false}) {
+    Reference ref;
+    if (groove) {
+      ref.gripper.design.cut_depth = 0.008;
+      ref.gripper.design.cut_angle = 90 * 3.14159265358979 / 180;
+    }
+    const GraspRecord r = ref.run(X_WG);
+    ASSERT_EQ(r.outcome, Outcome::success) << (groove ? "groove: " : "flat: ") << r.end_reason;
+    const double z_before = r.X_GO_before.translation().z(), z_after = r.X_GO_after.translation().z();
+    EXPECT_NEAR(z_before, offset, 1e-4);
+    if (groove) EXPECT_NEAR(z_after, 0.0, 1e-3) << "the groove did not centre the cylinder";
+    else EXPECT_NEAR(z_after, offset, 1e-3) << "flat fingers moved the cylinder";
+  }
+}
+
 // Results do not depend on the thread count: bit-identical records for 1 and 2 threads.
 TEST(GraspSimulator, BatchIsBitIdenticalForAnyThreadCount) {
   Reference ref;
