@@ -370,7 +370,8 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
     for (const auto& n : neighbours) poses.push_back(iso(n.getBodyTransform(now())));
     return poses;
   }();
-  const double z_target0 = iso(target.getBodyTransform(now())).translation().z();
+  const Eigen::Vector3d p_target0 = iso(target.getBodyTransform(now())).translation();
+  const double z_target0 = p_target0.z();
 
   auto finish = [&](Outcome o, const std::string& why) {
     rec.outcome = o;
@@ -379,6 +380,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
     rec.steps = static_cast<std::size_t>(integ.getNumStepsTaken());
     rec.max_penetration = contact->max_penetration();
     rec.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
+    rec.object_displacement = (iso(target.getBodyTransform(now())).translation() - p_target0).norm();
     return rec;
   };
   // One step; false when the run became unstable or hit a fixed obstacle.

@@ -54,6 +54,7 @@ struct GraspRecord {
   double slip = 0;            // m, object motion in the hand from the end of the close to the end
   double hold_creep = 0;      // m, object drift in the hand during the hold, from 50 ms after the lift stopped
   double lift_gain = 0;       // m, object height gained
+  double object_displacement = 0;  // m, the target's travel in the world from the start to the end of the run
   std::vector<ContactSample> object_contacts;  // at the end, forces on the object
   std::vector<int> contact_finger;             // per contact: 0 right, 1 left, -1 other (table, base, ...)
   double close_start = 0, lift_start = 0, hold_start = 0;  // s, when each phase began

@@ -92,6 +92,17 @@ TEST(GraspSimulator, EmptyAirIsMissed) {
   EXPECT_LT(r.sim_time, 0.8);  // it ends after the close, without lifting
 }
 
+// Left alone on the table for over a second (the gripper grasps the air above it), the object drifts < 0.1 mm.
+TEST(GraspSimulator, ObjectAtRestOnTheTableStaysPut) {
+  Reference ref;
+  ref.settings.settle_time = 1.0;
+  const GraspRecord r = ref.run(Reference::side_grasp(0.2));
+  ASSERT_EQ(r.outcome, Outcome::missed);
+  EXPECT_GT(r.sim_time, 1.0);
+  EXPECT_LT(r.object_displacement, 0.1e-3);
+  EXPECT_LT(r.max_penetration, 0.5e-3);
+}
+
 TEST(GraspSimulator, FingerDrivenIntoAFixedObstacleIsCollision) {
   Reference ref;
   FixedBox wall;  // in the right finger's path (it sweeps y = 0.03..0.05 along +x)
