@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
+
+#include "geometry/errors.hpp"
+#include "geometry/objects.hpp"
+#include "geometry/scene.hpp"
 
 namespace glab::test {
 
@@ -28,6 +33,25 @@ inline std::filesystem::path temp_dir() {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// The message of the InputError that `fn` throws, or "" if it throws none.
+template <typename Fn>
+std::string error_of(Fn&& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A built-in object as a scene object (pose and mass left to the scene).
+inline SceneObject scene_object(const std::string& name) {
+  SceneObject o;
+  o.name = name;
+  o.mesh = std::make_shared<const TriangleMesh>(resolve_object(name).mesh);
+  return o;
 }
 
 }  // namespace glab::test

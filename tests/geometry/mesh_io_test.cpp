@@ -28,15 +28,7 @@ std::string ascii_stl(const TriangleMesh& m, double scale) {
   return s.str();
 }
 
-template <typename Fn>
-std::string error_of(Fn&& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(MeshIo, BinaryStlRoundTripKeepsTheVolume) {
   const auto dir = test::temp_dir();

@@ -5,18 +5,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "../test_support.hpp"
+
 #include "geometry/errors.hpp"
 #include "geometry/objects.hpp"
 
 namespace glab {
 namespace {
 
-SceneObject object(const std::string& name) {
-  SceneObject o;
-  o.name = name;
-  o.mesh = std::make_shared<const TriangleMesh>(resolve_object(name).mesh);
-  return o;
-}
+using test::scene_object;
+SceneObject object(const std::string& name) { return scene_object(name); }
 
 TEST(Scene, RotorSceneIsThePapers) {
   const Scene s = builtin_scene("auto", object("rotorcap"));

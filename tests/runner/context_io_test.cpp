@@ -4,6 +4,8 @@
 
 #include <numbers>
 
+#include "../test_support.hpp"
+
 #include "geometry/errors.hpp"
 #include "geometry/objects.hpp"
 
@@ -12,22 +14,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-SceneObject box() {
-  SceneObject o;
-  o.name = "box";
-  o.mesh = std::make_shared<const TriangleMesh>(resolve_object("box").mesh);
-  return o;
-}
+SceneObject box() { return test::scene_object("box"); }
 
-template <typename Fn>
-std::string error_of(Fn&& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(ContextIo, TaskFileWithACone) {
   const Task t = parse_task_yaml(

@@ -5,17 +5,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "../test_support.hpp"
+
 #include "geometry/objects.hpp"
 
 namespace glab {
 namespace {
 
-SceneObject object(const std::string& name) {
-  SceneObject o;
-  o.name = name;
-  o.mesh = std::make_shared<const TriangleMesh>(resolve_object(name).mesh);
-  return o;
-}
+using test::scene_object;
+SceneObject object(const std::string& name) { return scene_object(name); }
 
 // The box standing as modelled, alone on the table.
 Scene standing_box() {
