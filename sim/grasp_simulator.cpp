@@ -503,14 +503,15 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   rec.touching_left = contact->pair_touching(object_finger_pairs[1]);
   const std::string ended = rested ? "the object rests in the hand" : "the hold time ran out";
   {
-    // Wrench space of the final finger contacts: per finger, up to 6 points spread by farthest-point sampling.
+    // Wrench space of the final finger contacts: per finger, up to 3 points spread by farthest-point sampling (a 6-D
+    // hull grows fast with its points: 6 per finger cost 90 ms a grasp, 3 cost a few).
     std::vector<Eigen::Vector3d> points, normals;
     for (int finger = 0; finger < 2; ++finger) {
       std::vector<std::size_t> mine;
       for (std::size_t i = 0; i < rec.object_contacts.size(); ++i)
         if (rec.contact_finger[i] == finger) mine.push_back(i);
       std::vector<std::size_t> chosen;
-      while (!mine.empty() && chosen.size() < 6) {
+      while (!mine.empty() && chosen.size() < 3) {
         std::size_t best = 0;
         double best_d = -1;
         for (std::size_t k = 0; k < mine.size(); ++k) {
@@ -531,7 +532,9 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
       }
     }
     const Eigen::Vector3d com_W = iso(target.getBodyTransform(now())) * sh.target_com;
+    const auto hull_start = std::chrono::steady_clock::now();
     rec.wrench = grasp_wrench_quality(points, normals, com_W, scene.friction.finger_object, sh.target_radius);
+    rec.wrench_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - hull_start).count();
   }
   if (!rec.touching_right || !rec.touching_left || rec.lift_gain < 0.5 * set.lift_height)
     return finish(Outcome::dropped, "the object is no longer held after the lift");

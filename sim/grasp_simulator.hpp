@@ -61,9 +61,10 @@ struct GraspRecord {
   double sim_time = 0;
   std::size_t steps = 0;
   double wall_ms = 0;
+  double wrench_ms = 0;  // of wall_ms, the wrench-space hull
   double max_penetration = 0;
   bool touching_right = false, touching_left = false;
-  WrenchQuality wrench;  // of the final finger contacts, for successes (at most 6 spread points per finger)
+  WrenchQuality wrench;  // of the final finger contacts, for successes (at most 3 spread points per finger)
 };
 
 // Built once per scene and gripper (signed distance fields and sample points), then used for many grasps.

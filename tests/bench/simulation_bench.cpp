@@ -29,12 +29,13 @@ double median(std::vector<double> v) {
 }
 
 void report(const char* name, const std::vector<GraspRecord>& records) {
-  std::vector<double> ms, steps, slip;
+  std::vector<double> ms, steps, slip, hull;
   std::map<std::string, int> outcomes;
   double pen = 0;
   int success = 0;
   for (const auto& r : records) {
     ms.push_back(r.wall_ms);
+    hull.push_back(r.wrench_ms);
     steps.push_back(static_cast<double>(r.steps));
     outcomes[outcome_name(r.outcome)]++;
     success += r.outcome == Outcome::success;
@@ -42,9 +43,9 @@ void report(const char* name, const std::vector<GraspRecord>& records) {
     pen = std::max(pen, r.max_penetration);
   }
   const double creep = slip.empty() ? 0 : *std::max_element(slip.begin(), slip.end());
-  std::printf("scenario=%s ms_per_grasp_median=%.1f success=%d/%zu steps_median=%.0f creep_max_mm=%.4f "
-              "penetration_max_mm=%.3f outcomes=",
-              name, median(ms), success, records.size(), median(steps), creep * 1e3, pen * 1e3);
+  std::printf("scenario=%s ms_per_grasp_median=%.1f (wrench hull %.1f) success=%d/%zu steps_median=%.0f "
+              "creep_max_mm=%.4f penetration_max_mm=%.3f outcomes=",
+              name, median(ms), median(hull), success, records.size(), median(steps), creep * 1e3, pen * 1e3);
   for (const auto& [k, v] : outcomes) std::printf("%s:%d,", k.c_str(), v);
   std::printf("\n");
 }
