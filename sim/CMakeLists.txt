@@ -17,6 +17,7 @@ add_library(sim
   grasp_planner.cpp
   grasp_quality.cpp
   grasp_batch.cpp
+  reference_scene.cpp
   $<TARGET_OBJECTS:sim_simbody>)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC geometry PRIVATE Qhull::qhull_r SimTKsimbody SimTKmath SimTKcommon Threads::Threads gripperlab_warnings)

@@ -18,6 +18,7 @@
 #include "geometry/objects.hpp"
 #include "sim/grasp_planner.hpp"
 #include "sim/grasp_simulator.hpp"
+#include "sim/reference_scene.hpp"
 
 namespace {
 
@@ -63,29 +64,10 @@ int main(int argc, char** argv) {
   const std::string which = args.count("scenario") ? args["scenario"] : "all";
 
   if (which == "all" || which == "reference") {
-    SceneObject cyl;
-    cyl.name = "cylinder";
-    cyl.mesh = std::make_shared<const TriangleMesh>(resolve_object("cylinder").mesh);
-    Scene scene = builtin_scene("table", cyl);
-    scene.target.X_WO = Eigen::Isometry3d::Identity();  // standing, base on the table
-    Gripper g;
-    g.design.length = 0.1;
-    g.design.width = 0.02;
-    g.design.depth = 0.025;
-    g.design.tcp_offset = 0.03;
-    g.design.jawdist = 0;
-    g.design.stroke = 0.06;
-    g.design.force = 30;
-    g.base.size = Eigen::Vector3d(0.15, 0.04, 0.05);
-    SimulationSettings s;
-    s.settle_time = 0.05;
-    s.standoff = 0.08;
-    s.approach_speed = 0.4;
-    s.kinematic_approach = false;
-    s.dwell_time = 0.05;
-    s.close_time = 0.3;
-    s.early_stop = false;
-    s.hold_time = 0.5;
+    ReferenceSetup ref = reference_setup();
+    const Scene& scene = ref.scene;
+    const Gripper& g = ref.gripper;
+    SimulationSettings& s = ref.settings;
     if (args.count("step")) s.step = std::atof(args["step"].c_str());
     if (args.count("k")) s.finger_object.stiffness = std::atof(args["k"].c_str());
     if (args.count("c")) s.finger_object.dissipation = std::atof(args["c"].c_str());
@@ -95,11 +77,8 @@ int main(int argc, char** argv) {
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<GraspRecord> records;
     for (int k = 0; k < n; ++k) {
-      Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-      X_WG.linear().col(0) = Eigen::Vector3d::UnitY();  // closing along y
-      X_WG.linear().col(1) = Eigen::Vector3d::UnitZ();
-      X_WG.linear().col(2) = Eigen::Vector3d::UnitX();  // approaching along +x
-      X_WG.translation() << (k ? 0.003 * u(rng) : 0), (k ? 0.003 * u(rng) : 0), 0.03 + (k ? 0.005 * u(rng) : 0);
+      const double dx = k ? 0.003 * u(rng) : 0, dy = k ? 0.003 * u(rng) : 0, dz = k ? 0.005 * u(rng) : 0;
+      const Eigen::Isometry3d X_WG = reference_grasp(dx, dy, 0.03 + dz);
       records.push_back(sim.simulate(X_WG));
       if (args.count("verbose"))
         std::printf("  grasp %d: %s (%s) t=%.3f steps=%zu slip=%.5f lift=%.4f pen=%.3fmm contacts=%zu ms=%.1f\n", k,

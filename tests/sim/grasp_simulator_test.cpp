@@ -5,44 +5,18 @@
 
 #include "geometry/objects.hpp"
 #include "sim/grasp_batch.hpp"
+#include "sim/reference_scene.hpp"
 
 namespace glab {
 namespace {
 
-// The reference grasp of physics-measurements.md: a 0.1 kg cylinder standing on the table, box fingers at 30 N, a side
-// grasp at mid-height, the full fixed script.
-struct Reference {
-  Scene scene;
-  Gripper gripper;
-  SimulationSettings settings;
-  Reference() {
-    SceneObject cyl;
-    cyl.name = "cylinder";
-    cyl.mesh = std::make_shared<const TriangleMesh>(resolve_object("cylinder").mesh);
-    scene = builtin_scene("table", cyl);
-    scene.target.X_WO = Eigen::Isometry3d::Identity();
-    gripper.design.width = 0.02;
-    gripper.design.depth = 0.025;
-    gripper.design.tcp_offset = 0.03;
-    gripper.design.stroke = 0.06;
-    gripper.design.force = 30;
-    gripper.base.size = Eigen::Vector3d(0.15, 0.04, 0.05);
-    settings.settle_time = 0.05;
-    settings.standoff = 0.08;
-    settings.approach_speed = 0.4;
-    settings.kinematic_approach = false;
-    settings.dwell_time = 0.05;
-    settings.early_stop = false;
+// The reference grasp of physics-measurements.md (sim/reference_scene.hpp), with a helper to run one grasp.
+struct Reference : ReferenceSetup {
+  Reference() : ReferenceSetup(reference_setup()) {}
+  static Eigen::Isometry3d side_grasp(double z = 0.03) { return reference_grasp(0, 0, z); }
+  GraspRecord run(const Eigen::Isometry3d& X_WG) const {
+    return GraspSimulator(scene, gripper, settings, 10).simulate(X_WG);
   }
-  static Eigen::Isometry3d side_grasp(double z = 0.03) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear().col(0) = Eigen::Vector3d::UnitY();
-    X.linear().col(1) = Eigen::Vector3d::UnitZ();
-    X.linear().col(2) = Eigen::Vector3d::UnitX();
-    X.translation() << 0, 0, z;
-    return X;
-  }
-  GraspRecord run(const Eigen::Isometry3d& X_WG) const { return GraspSimulator(scene, gripper, settings, 10).simulate(X_WG); }
 };
 
 TEST(GraspSimulator, ReferenceGraspHoldsInForceBalance) {
