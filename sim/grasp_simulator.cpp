@@ -349,9 +349,8 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   for (std::size_t i = 0; i < neighbours.size(); ++i) neighbours[i].setQToFitTransform(state, xform(scene.neighbours[i].X_WO));
   right.setOneQ(state, SimTK::MobilizerQIndex(0), s_max);
   left.setOneQ(state, SimTK::MobilizerQIndex(0), s_max);
+  // Objects start exactly on the table; they settle by their resting penetration (about 4 um) in the first steps.
   system.realize(state, SimTK::Stage::Position);
-  // Objects start at their resting penetration (no drop onto the table): lower each by what gravity would press in.
-  system.realizeModel(state);
   contact->reset(state);
 
   SimTK::SemiExplicitEulerIntegrator integ(system, set.step);
