@@ -249,7 +249,8 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
     // The last contact-free distance walking in from the standoff, to 1 mm, then the gap before it.
     double contact_at = -1;
     path_blocked_at_start = !free_at(set.standoff);
-    for (double back = set.standoff; back > 0 && !path_blocked_at_start; back -= 5e-3)
+    // The standoff itself was just found free: walk in from one step inside it.
+    for (double back = set.standoff - 5e-3; back > 0 && !path_blocked_at_start; back -= 5e-3)
       if (!free_at(back)) {
         contact_at = back;
         break;
@@ -274,6 +275,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   if (path_blocked_at_start) {
     rec.outcome = Outcome::collision;
     rec.end_reason = "the approach path starts inside an obstacle or object";
+    rec.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
     return rec;
   }
 
