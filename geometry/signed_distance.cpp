@@ -98,7 +98,10 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
         if (inside) dist[idx(i, j, k)] = -dist[idx(i, j, k)];
       }
     }
-  f.values_.assign(dist.begin(), dist.end());
+  f.scale_ = band / 32767;
+  f.values_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    f.values_[i] = static_cast<std::int16_t>(std::lround(std::clamp(dist[i], -band, band) / f.scale_));
   return f;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "geometry/mesh.hpp"
@@ -26,11 +27,16 @@ class SignedDistanceField {
   Eigen::Vector3i dims() const { return dims_; }
 
  private:
-  float at(int i, int j, int k) const { return values_[(static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i]; }
+  double at(int i, int j, int k) const {
+    return scale_ * values_[(static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i];
+  }
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   double cell_ = 0, band_ = 0;
-  std::vector<float> values_;
+  // Node values in units of band/32767 (0.12 um for a 4 mm band): half the memory of floats, so fewer cache misses
+  // in contact lookups, at a resolution far below any contact depth.
+  double scale_ = 0;
+  std::vector<std::int16_t> values_;
 };
 
 // Exact distance from p to triangle (a, b, c).

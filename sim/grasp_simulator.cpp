@@ -194,8 +194,14 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   shared->right = ContactGeometry::make(shared->closed_pair.right_F, s.sample_spacing, s.field_cell);
   shared->left = ContactGeometry::make(shared->closed_pair.left_L, s.sample_spacing, s.field_cell);
   for (const auto& n : scene.neighbours) {
-    shared->neighbours.push_back(ContactGeometry::make(*n.mesh, s.sample_spacing, s.field_cell));
-    shared->neighbours_on_table.push_back(ContactGeometry::make(*n.mesh, 2 * s.sample_spacing, s.field_cell, false));
+    // Neighbours are often copies of the target (the rotor scene): they share its geometry, which also keeps the
+    // fields' memory, and so the cache misses of their lookups, down.
+    const bool as_target = n.mesh == scene.target.mesh || (n.mesh->vertices == scene.target.mesh->vertices &&
+                                                         n.mesh->faces == scene.target.mesh->faces);
+    shared->neighbours.push_back(as_target ? shared->target
+                                           : ContactGeometry::make(*n.mesh, s.sample_spacing, s.field_cell));
+    shared->neighbours_on_table.push_back(
+        as_target ? shared->target_on_table : ContactGeometry::make(*n.mesh, 2 * s.sample_spacing, s.field_cell, false));
   }
   for (const auto& o : scene.obstacles) {
     shared->obstacle_meshes.push_back(make_box(o.size));
@@ -322,7 +328,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   cmd.speed = set.close_speed;
   SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd));
 
-  auto* contact = new ContactForces(matter, 3e-3, set.step);
+  auto* contact = new ContactForces(matter, 3e-3);
   const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table);
   const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right);
   const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left);

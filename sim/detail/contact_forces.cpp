@@ -1,6 +1,7 @@
 #include "sim/detail/contact_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "geometry/errors.hpp"
@@ -10,6 +11,18 @@ namespace {
 
 SimTK::Vec3 to_simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// A bound on how far any of the points of `g` has moved between the relative poses X0 and X: the travel of their
+// bounding sphere's centre plus the rotation's displacement about it, |(R - R0) r| <= sqrt(3 - trace(R0^T R)) |r|.
+double travel_bound(const SimTK::Transform& X, const SimTK::Transform& X0, const ContactGeometry& g) {
+  const SimTK::Mat33& R = X.R().asMat33();
+  const SimTK::Mat33& R0 = X0.R().asMat33();
+  double trace = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) trace += R(i, j) * R0(i, j);
+  const SimTK::Vec3 c = to_simtk(g.bound_centre);
+  return (X * c - X0 * c).norm() + std::sqrt(std::max(0.0, 3 - trace)) * g.bound_radius;
+}
 
 }  // namespace
 
@@ -37,12 +50,33 @@ ContactGeometry ContactGeometry::make(const TriangleMesh& mesh, double spacing, 
   }
   g.point_area = area / static_cast<double>(n);
   const Eigen::AlignedBox3d box = mesh.bounding_box();
+  g.box_min = box.min();
+  g.box_max = box.max();
+  // Clusters: the points binned on a grid of kClusterCell (a few tens of points each), in a stable order.
+  constexpr double kClusterCell = 8e-3;
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d c = ((p - box.min()) / kClusterCell).array().floor();
+    return std::array<long, 3>{static_cast<long>(c.z()), static_cast<long>(c.y()), static_cast<long>(c.x())};
+  };
+  std::vector<int> order(g.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cell_of(g.points[a]) < cell_of(g.points[b]); });
+  std::vector<Eigen::Vector3d> sorted;
+  for (int i : order) sorted.push_back(g.points[i]);
+  g.points = std::move(sorted);
+  for (std::size_t i = 0; i < g.points.size();) {
+    std::size_t j = i;
+    Eigen::AlignedBox3d cb;
+    while (j < g.points.size() && cell_of(g.points[j]) == cell_of(g.points[i])) cb.extend(g.points[j++]);
+    ContactGeometry::Cluster c{cb.center(), 0.0, static_cast<int>(i), static_cast<int>(j)};
+    for (std::size_t k = i; k < j; ++k) c.radius = std::max(c.radius, (g.points[k] - c.centre).norm());
+    g.clusters.push_back(c);
+    i = j;
+  }
   g.bound_centre = box.center();
   g.bound_radius = box.diagonal().norm() / 2;
   if (with_field) {
     g.field = std::make_shared<const SignedDistanceField>(SignedDistanceField::build(mesh, cell, std::max(4e-3, 4 * cell)));
-    g.field_centre = box.center();
-    g.field_radius = box.diagonal().norm() / 2 + g.field->band();
   }
   return g;
 }
@@ -79,82 +113,105 @@ int ContactForces::add_pair(int a, int b, const ContactMaterial& material) {
 }
 
 void ContactForces::reset(const SimTK::State& state) {
-  for (auto& p : pairs_)
-    for (auto& s : p.sides) std::fill(s.stuck.begin(), s.stuck.end(), 0);
-  commits_ = 0;
   max_depth_ = 0;
-  refresh_skin(state);
-}
-
-void ContactForces::refresh_skin(const SimTK::State& state) {
+  load_poses(state, false);
   for (auto& p : pairs_)
     for (auto& s : p.sides) {
-      const Body& A = bodies_[s.from];
-      const bool half_space = s.into == kHalfSpace;
-      const ContactGeometry& from = half_space ? *A.table_geometry : *A.geometry;
-      const SimTK::Transform X_WA = A.mob->getBodyTransform(state);
-      std::vector<int> skin;
-      // Broad phase: bodies whose bounding spheres are farther apart than the skin have no candidates.
-      const SimTK::Vec3 centre_W = X_WA * to_simtk(from.bound_centre);
-      bool far = false;
-      if (half_space) {
-        far = centre_W[2] - from.bound_radius > skin_;
-      } else {
-        const Body& B = bodies_[s.into];
-        const SimTK::Vec3 other_W = B.mob->getBodyTransform(state) * to_simtk(B.geometry->bound_centre);
-        far = (centre_W - other_W).norm() > from.bound_radius + B.geometry->bound_radius + skin_;
-      }
-      if (far) {
-        // no candidates
-      } else if (half_space) {
-        // Height above the table without transforming every point: z = (R^T e_z) . p + p_z.
-        const SimTK::Vec3 up_A = ~X_WA.R() * SimTK::Vec3(0, 0, 1);
-        const double z0 = X_WA.p()[2];
-        for (std::size_t i = 0; i < from.points.size(); ++i)
-          if (SimTK::dot(up_A, to_simtk(from.points[i])) + z0 < skin_) skin.push_back(static_cast<int>(i));
-      } else {
-        const Body& B = bodies_[s.into];
-        const SimTK::Transform X_BA = ~B.mob->getBodyTransform(state) * X_WA;
-        // Cull in A's own frame against a sphere holding B's field, then look up the survivors.
-        const Eigen::Vector3d centre_A = to_eigen(~X_BA * to_simtk(B.geometry->field_centre));
-        const double reach = B.geometry->field_radius + skin_;
-        for (std::size_t i = 0; i < from.points.size(); ++i) {
-          if ((from.points[i] - centre_A).squaredNorm() > reach * reach) continue;
-          if (B.geometry->field->distance(to_eigen(X_BA * to_simtk(from.points[i]))) < skin_)
-            skin.push_back(static_cast<int>(i));
-        }
-      }
-      // Points leaving the skin are not touching; their anchors lapse. Only old skin points can hold an anchor.
-      std::vector<char> keep(from.points.size(), 0);
-      for (int i : skin) keep[i] = 1;
-      for (int i : s.skin)
-        if (!keep[i]) s.stuck[i] = 0;
-      s.skin = std::move(skin);
+      std::fill(s.stuck.begin(), s.stuck.end(), 0);
+      s.skin.clear();
+      refresh_skin(s);
     }
 }
 
+const ContactGeometry& ContactForces::points_of(const Side& s) const {
+  const Body& A = bodies_[s.from];
+  return s.into == kHalfSpace ? *A.table_geometry : *A.geometry;
+}
+
+void ContactForces::load_poses(const SimTK::State& state, bool velocities) const {
+  X_W_.resize(bodies_.size());
+  V_W_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    X_W_[b] = bodies_[b].mob->getBodyTransform(state);
+    if (velocities) V_W_[b] = bodies_[b].mob->getBodyVelocity(state);
+  }
+}
+
+SimTK::Transform ContactForces::relative_pose(const Side& s) const {
+  const SimTK::Transform& X_WA = X_W_[s.from];
+  if (s.into == kHalfSpace) return X_WA;
+  return ~X_W_[s.into] * X_WA;
+}
+
+void ContactForces::refresh_skin(Side& s) {
+  const Body& A = bodies_[s.from];
+  const bool half_space = s.into == kHalfSpace;
+  const ContactGeometry& from = half_space ? *A.table_geometry : *A.geometry;
+  const SimTK::Transform X_BA = relative_pose(s);
+  s.X_BA_scanned = X_BA;
+  std::vector<int> skin;
+  // Broad phase: bodies whose bounding spheres are farther apart than the skin have no candidates.
+  const SimTK::Vec3 centre_B = X_BA * to_simtk(from.bound_centre);
+  bool far = false;
+  if (half_space) {
+    far = centre_B[2] - from.bound_radius > skin_;
+  } else {
+    const ContactGeometry& gb = *bodies_[s.into].geometry;
+    far = (centre_B - to_simtk(gb.bound_centre)).norm() > from.bound_radius + gb.bound_radius + skin_;
+  }
+  if (far) {
+    // no candidates
+  } else if (half_space) {
+    // Height above the table without transforming every point: z = (R^T e_z) . p + p_z.
+    const SimTK::Vec3 up_A = ~X_BA.R() * SimTK::Vec3(0, 0, 1);
+    const double z0 = X_BA.p()[2];
+    for (const auto& c : from.clusters) {
+      if (SimTK::dot(up_A, to_simtk(c.centre)) + z0 - c.radius >= skin_) continue;
+      for (int i = c.begin; i < c.end; ++i)
+        if (SimTK::dot(up_A, to_simtk(from.points[i])) + z0 < skin_) skin.push_back(i);
+    }
+  } else {
+    // A cluster whose sphere stays farther than the skin from B's bounding box has no candidates; the rest are
+    // looked up in B's field.
+    const ContactGeometry& gb = *bodies_[s.into].geometry;
+    const Eigen::Vector3d lo = gb.box_min.array() - skin_, hi = gb.box_max.array() + skin_;
+    for (const auto& c : from.clusters) {
+      const Eigen::Vector3d cluster_B = to_eigen(X_BA * to_simtk(c.centre));
+      const double gap2 = (cluster_B.cwiseMax(lo).cwiseMin(hi) - cluster_B).squaredNorm();
+      if (gap2 > c.radius * c.radius) continue;
+      for (int i = c.begin; i < c.end; ++i)
+        if (gb.field->distance(to_eigen(X_BA * to_simtk(from.points[i]))) < skin_) skin.push_back(i);
+    }
+  }
+  // Points leaving the skin are not touching; their anchors lapse. Only old skin points can hold an anchor.
+  s.mark.resize(from.points.size(), 0);
+  for (int i : skin) s.mark[i] = 1;
+  for (int i : s.skin)
+    if (!s.mark[i]) s.stuck[i] = 0;
+  for (int i : skin) s.mark[i] = 0;
+  s.skin = std::move(skin);
+  s.active_valid = false;
+}
+
 void ContactForces::commit(const SimTK::State& state) {
+  load_poses(state, false);
   for (auto& p : pairs_)
-    for (auto& s : p.sides)
-      for (int i : s.skin) {
+    for (auto& s : p.sides) {
+      // Points off the active list were proposed "not stuck" by the last full pass: commit them once only.
+      for (int i : s.full_pass_uncommitted || !s.active_valid ? s.skin : s.active) {
         s.stuck[i] = s.proposed_stuck[i];
         s.anchor[i] = s.proposed[i];
       }
-  // Refresh the skin lists before any point could have crossed half the skin: the interval follows the fastest body.
-  double v_max = 0;
-  for (const Body& b : bodies_) {
-    const SimTK::SpatialVec& V = b.mob->getBodyVelocity(state);
-    v_max = std::max(v_max, V[1].norm() + V[0].norm() * 0.1);  // 0.1 m: a generous body radius
-  }
-  const int interval = std::clamp(static_cast<int>(0.5 * skin_ / (std::max(v_max, 1e-6) * step_)), 1, 64);
-  if (++commits_ >= interval) {
-    refresh_skin(state);
-    commits_ = 0;
-  }
+      s.full_pass_uncommitted = false;
+      // Rebuild before any point can have moved half the skin: a point outside it cannot reach contact unseen.
+      const double travel = travel_bound(relative_pose(s), s.X_BA_scanned, points_of(s));
+      if (travel > 0.5 * skin_) refresh_skin(s);
+    }
 }
 
 void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                              std::vector<ContactSample>* samples) const {
+  load_poses(state, true);
   for (std::size_t pi = 0; pi < pairs_.size(); ++pi) {
     const Pair& pair = pairs_[pi];
     const ContactMaterial& m = pair.material;
@@ -167,20 +224,28 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       const ContactGeometry& ga = half_space ? *A.table_geometry : *A.geometry;
       // Poses and velocities once per side; point velocities and the resultant wrench by hand (per-point Simbody
       // calls cost more than the contact law itself).
-      const SimTK::Transform& X_WA = A.mob->getBodyTransform(state);
-      const SimTK::SpatialVec& V_WA = A.mob->getBodyVelocity(state);
+      const SimTK::Transform& X_WA = X_W_[s.from];
+      const SimTK::SpatialVec& V_WA = V_W_[s.from];
       SimTK::Transform X_WB;
       SimTK::SpatialVec V_WB(SimTK::Vec3(0), SimTK::Vec3(0));
       const ContactGeometry* gb = nullptr;
       if (!half_space) {
-        X_WB = bodies_[s.into].mob->getBodyTransform(state);
-        V_WB = bodies_[s.into].mob->getBodyVelocity(state);
+        X_WB = X_W_[s.into];
+        V_WB = V_W_[s.into];
         gb = bodies_[s.into].geometry;
       }
       const SimTK::Transform X_BW = ~X_WB;
       const double w = ga.point_area * share;
       SimTK::Vec3 force_a(0), torque_a(0), force_b(0), torque_b(0);
-      for (int i : s.skin) {
+      const SimTK::Transform X_BA = X_BW * X_WA;
+      const bool full_pass = !s.active_valid || travel_bound(X_BA, s.X_BA_active, ga) > 0.5 * kActiveMargin;
+      if (full_pass) {
+        s.full_pass_uncommitted = true;
+        s.active.clear();
+        s.X_BA_active = X_BA;
+        s.active_valid = true;
+      }
+      for (int i : full_pass ? s.skin : s.active) {
         const SimTK::Vec3 p_W = X_WA * to_simtk(ga.points[i]);
         SimTK::Vec3 n_W(0, 0, 1);
         double d;
@@ -195,6 +260,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
             else n_W = X_WB.R() * to_simtk(grad / g);
           }
         }
+        if (full_pass && d < kActiveMargin) s.active.push_back(i);
         if (d >= 0) {
           s.proposed_stuck[i] = 0;
           continue;

@@ -8,8 +8,13 @@
 // from an elastic-plastic "bristle" anchored where the point first touched: a tangential spring-damper capped at
 // mu f_n. The anchor slides along when the cap is reached, so a held object does not creep (regularised Coulomb
 // creeps), which is what makes fixed-step explicit integration usable. Anchors change only between steps (commit()).
-// A skin list per pair (points within `skin` of contact, refreshed every few steps) keeps the cost to the contact
-// zone.
+// A skin list per side (points within `skin` of contact) keeps the cost to the contact zone. A side's list is rebuilt
+// only once its two bodies have moved relative to each other by half the skin since the last rebuild, a bound
+// taken from their actual relative pose, so bodies at rest with each other (a held object, the neighbours on the
+// table) are not re-scanned at all. Within the skin, a force evaluation looks only at the points that were within
+// kActiveMargin at its last full pass, until the bodies have moved by half of that: the others cannot touch yet.
+// Both bounds are exact (the trilinear field changes by at most sqrt(3) times a point's travel), so the forces are
+// the same as testing every point every time.
 #pragma once
 
 #include <Simbody.h>
@@ -24,10 +29,10 @@ namespace glab {
 class ContactForces : public SimTK::Force::Custom::Implementation {
  public:
   static constexpr int kHalfSpace = -1;  // body index for the table
+  static constexpr double kActiveMargin = 0.6e-3;  // m
 
-  // `skin`: candidate distance (m); `step`: the integrator's fixed step (s), for the refresh interval.
-  ContactForces(const SimTK::SimbodyMatterSubsystem& matter, double skin, double step)
-      : matter_(matter), skin_(skin), step_(step) {}
+  // `skin`: candidate distance (m).
+  ContactForces(const SimTK::SimbodyMatterSubsystem& matter, double skin) : matter_(matter), skin_(skin) {}
 
   // Bodies by their mobilized-body index; returns the handle used in pairs.
   // `table_geometry` (coarser points) is what touches the table; by default the body's own.
@@ -36,7 +41,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   // A pair; body_b may be kHalfSpace. Returns the pair index.
   int add_pair(int body_a, int body_b, const ContactMaterial& material);
 
-  // Between steps: accept the anchors the last force evaluation proposed; refresh skin lists every `every` calls.
+  // Between steps: accept the anchors the last force evaluation proposed; rebuild the skin lists of the sides
+  // whose bodies have moved far enough.
   void commit(const SimTK::State& state);
   // Before a run: forget anchors and build the skin lists for `state`.
   void reset(const SimTK::State& state);
@@ -64,6 +70,13 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     std::vector<char> stuck;            // anchor valid
     mutable std::vector<Eigen::Vector3d> proposed;
     mutable std::vector<char> proposed_stuck;
+    SimTK::Transform X_BA_scanned;  // the relative pose at the last rebuild (B = world for the table)
+    // Of the skin, the points within kActiveMargin at the last full pass over it, and the pose of that pass.
+    mutable std::vector<int> active;
+    mutable SimTK::Transform X_BA_active;
+    mutable bool active_valid = false;
+    mutable bool full_pass_uncommitted = false;  // proposals were made for the whole skin since the last commit
+    std::vector<char> mark;                     // scratch for skin rebuilds, one per point
   };
   struct Pair {
     ContactMaterial material;
@@ -73,13 +86,19 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   // Forces at `state`: added to `body_forces` and/or listed in `samples` (either may be null).
   void evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                 std::vector<ContactSample>* samples) const;
-  void refresh_skin(const SimTK::State& state);
+  void refresh_skin(Side& side);  // at the loaded poses
+  // Body poses (and velocities) read once per evaluation: each Simbody accessor costs a cache lookup with a
+  // dynamic_cast, which per side and point added up to a tenth of a step.
+  void load_poses(const SimTK::State& state, bool velocities) const;
+  SimTK::Transform relative_pose(const Side& side) const;  // of the loaded poses
+  const ContactGeometry& points_of(const Side& side) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
-  double skin_, step_;
+  double skin_;
   std::vector<Body> bodies_;
   std::vector<Pair> pairs_;
-  int commits_ = 0;
+  mutable std::vector<SimTK::Transform> X_W_;
+  mutable std::vector<SimTK::SpatialVec> V_W_;
   mutable double max_depth_ = 0;
   mutable int deepest_pair_ = -1;
 };
