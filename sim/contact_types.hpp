@@ -41,7 +41,7 @@ struct ContactMaterial {
 // One contact point at the end of a step, for records and wrench spaces.
 struct ContactSample {
   int pair = -1;
-  int body = -1, other = -1;          // the force acts on `body`, from `other` (kHalfSpace: the table)
+  int body = -1, other = -1;          // the force acts on `body`, from `other` (kTable: the table)
   Eigen::Vector3d point_W, normal_W;  // normal from `other` into `body`
   Eigen::Vector3d force_W;            // on `body`
 };

@@ -329,6 +329,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd));
 
   auto* contact = new ContactForces(matter, 3e-3);
+  contact->set_table(xform(scene.table.X_WB), SimTK::Vec3(scene.table.size.x(), scene.table.size.y(), scene.table.size.z()) / 2);
   const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table);
   const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right);
   const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left);
@@ -336,19 +337,20 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   std::vector<int> gripper_fixed_pairs, object_finger_pairs(2);
   object_finger_pairs[0] = contact->add_pair(b_right, b_target, set.finger_object);
   object_finger_pairs[1] = contact->add_pair(b_left, b_target, set.finger_object);
-  const int target_table_pair = contact->add_pair(b_target, ContactForces::kHalfSpace, set.object_table);
+  const int target_table_pair = contact->add_pair(b_target, ContactForces::kTable, set.object_table);
+  std::vector<int> support_pairs = {target_table_pair};  // objects against the table and fixed obstacles
   contact->add_pair(b_base, b_target, set.finger_object);
-  for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kHalfSpace, set.object_table));
+  for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kTable, set.object_table));
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
     const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i], &sh.neighbours_on_table[i]);
-    contact->add_pair(b, ContactForces::kHalfSpace, set.object_table);
+    support_pairs.push_back(contact->add_pair(b, ContactForces::kTable, set.object_table));
     for (int g : {b_right, b_left, b_base}) contact->add_pair(g, b, set.finger_object);
     contact->add_pair(b_target, b, set.object_object);
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const int b = contact->add_body(obstacles[i].getMobilizedBodyIndex(), &sh.obstacles[i]);
     for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, b, set.object_table));
-    contact->add_pair(b_target, b, set.object_table);
+    support_pairs.push_back(contact->add_pair(b_target, b, set.object_table));
   }
   SimTK::Force::Custom contact_force(forces, contact);
 
@@ -403,6 +405,15 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
         stop_outcome = Outcome::unstable;
         return false;
       }
+    // Before the close only the gripper moves things: an object pressed deep into the table or an obstacle was driven
+    // there by the arm, which a real arm's force limit would stop.
+    if (now().getTime() < cmd.close_start)
+      for (int p : support_pairs)
+        if (contact->pair_depth(p) > set.press_limit) {
+          stop_reason = "the gripper pressed an object into the table or an obstacle";
+          stop_outcome = Outcome::collision;
+          return false;
+        }
     if (contact->max_penetration() > set.unstable_penetration) {
       // An object falling out of the hand lands hard on the (soft) table: that is a drop, not an instability.
       if (cmd.close_start < now().getTime() && contact->deepest_pair() == target_table_pair) {

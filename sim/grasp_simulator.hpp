@@ -38,6 +38,8 @@ struct SimulationSettings {
   bool early_stop = true;         // end closes and holds once decided
   double slip_limit = 0.01;       // m of object motion in the hand during lift and hold
   double unstable_penetration = 5e-3;  // m: deeper means the run is unstable
+  double press_limit = 1e-3;      // m: an object this deep in the table or an obstacle before the close is a collision
+                                  // (about 100 N on a square centimetre: an arm's protective stop)
   double finger_mass = 0.05;      // kg each
   double sample_spacing = 2.5e-3; // m between contact sample points
   double field_cell = 0.5e-3;     // m, signed distance field spacing

@@ -12,6 +12,23 @@ namespace {
 SimTK::Vec3 to_simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
+// Signed distance from p to an axis-aligned box of half extents h about the origin, and where negative the outward
+// normal of the nearest face. Exact, so 1-Lipschitz like the fields.
+double box_distance(const SimTK::Vec3& p, const SimTK::Vec3& h, SimTK::Vec3* normal) {
+  const SimTK::Vec3 q(std::abs(p[0]) - h[0], std::abs(p[1]) - h[1], std::abs(p[2]) - h[2]);
+  const double inside = std::max(q[0], std::max(q[1], q[2]));
+  if (inside >= 0) {
+    const SimTK::Vec3 o(std::max(q[0], 0.0), std::max(q[1], 0.0), std::max(q[2], 0.0));
+    return o.norm();
+  }
+  if (normal) {
+    const int axis = q[0] == inside ? 0 : q[1] == inside ? 1 : 2;
+    *normal = SimTK::Vec3(0);
+    (*normal)[axis] = p[axis] < 0 ? -1 : 1;
+  }
+  return inside;
+}
+
 // A bound on how far any of the points of `g` has moved between the relative poses X0 and X: the travel of their
 // bounding sphere's centre plus the rotation's displacement about it, |(R - R0) r| <= sqrt(3 - trace(R0^T R)) |r|.
 double travel_bound(const SimTK::Transform& X, const SimTK::Transform& X0, const ContactGeometry& g) {
@@ -94,14 +111,14 @@ int ContactForces::add_pair(int a, int b, const ContactMaterial& material) {
     Side s;
     s.from = from;
     s.into = into;
-    const std::size_t n = (into == kHalfSpace ? bodies_[from].table_geometry : bodies_[from].geometry)->points.size();
+    const std::size_t n = (into == kTable ? bodies_[from].table_geometry : bodies_[from].geometry)->points.size();
     s.anchor.assign(n, Eigen::Vector3d::Zero());
     s.stuck.assign(n, 0);
     s.proposed.assign(n, Eigen::Vector3d::Zero());
     s.proposed_stuck.assign(n, 0);
     return s;
   };
-  if (b == kHalfSpace) {
+  if (b == kTable) {
     p.sides.push_back(side(a, b));
   } else {
     if (bodies_[b].geometry->field) p.sides.push_back(side(a, b));
@@ -125,7 +142,7 @@ void ContactForces::reset(const SimTK::State& state) {
 
 const ContactGeometry& ContactForces::points_of(const Side& s) const {
   const Body& A = bodies_[s.from];
-  return s.into == kHalfSpace ? *A.table_geometry : *A.geometry;
+  return s.into == kTable ? *A.table_geometry : *A.geometry;
 }
 
 void ContactForces::load_poses(const SimTK::State& state, bool velocities) const {
@@ -139,50 +156,64 @@ void ContactForces::load_poses(const SimTK::State& state, bool velocities) const
 
 SimTK::Transform ContactForces::relative_pose(const Side& s) const {
   const SimTK::Transform& X_WA = X_W_[s.from];
-  if (s.into == kHalfSpace) return X_WA;
+  if (s.into == kTable) return ~X_WT_ * X_WA;
   return ~X_W_[s.into] * X_WA;
 }
 
 void ContactForces::refresh_skin(Side& s) {
   const Body& A = bodies_[s.from];
-  const bool half_space = s.into == kHalfSpace;
-  const ContactGeometry& from = half_space ? *A.table_geometry : *A.geometry;
+  const bool on_table = s.into == kTable;
+  const ContactGeometry& from = on_table ? *A.table_geometry : *A.geometry;
   const SimTK::Transform X_BA = relative_pose(s);
   s.X_BA_scanned = X_BA;
   std::vector<int> skin;
+  // Alongside the skin, how far A may move in B before a point outside the skin could touch: the next rebuild is
+  // due then. Box and sphere distances are exact; a field lookup d allows d / sqrt(3) (its gradient bound).
+  double safe = INFINITY;
+  constexpr double kInvSqrt3 = 0.57735026918962573;
   // Broad phase: bodies whose bounding spheres are farther apart than the skin have no candidates.
   const SimTK::Vec3 centre_B = X_BA * to_simtk(from.bound_centre);
-  bool far = false;
-  if (half_space) {
-    far = centre_B[2] - from.bound_radius > skin_;
+  double sphere_gap;
+  if (on_table) {
+    sphere_gap = box_distance(centre_B, table_half_, nullptr) - from.bound_radius;
   } else {
     const ContactGeometry& gb = *bodies_[s.into].geometry;
-    far = (centre_B - to_simtk(gb.bound_centre)).norm() > from.bound_radius + gb.bound_radius + skin_;
+    sphere_gap = (centre_B - to_simtk(gb.bound_centre)).norm() - from.bound_radius - gb.bound_radius;
   }
-  if (far) {
-    // no candidates
-  } else if (half_space) {
-    // Height above the table without transforming every point: z = (R^T e_z) . p + p_z.
-    const SimTK::Vec3 up_A = ~X_BA.R() * SimTK::Vec3(0, 0, 1);
-    const double z0 = X_BA.p()[2];
+  if (sphere_gap > skin_) {
+    safe = sphere_gap;
+  } else if (on_table) {
     for (const auto& c : from.clusters) {
-      if (SimTK::dot(up_A, to_simtk(c.centre)) + z0 - c.radius >= skin_) continue;
-      for (int i = c.begin; i < c.end; ++i)
-        if (SimTK::dot(up_A, to_simtk(from.points[i])) + z0 < skin_) skin.push_back(i);
+      const double gap = box_distance(X_BA * to_simtk(c.centre), table_half_, nullptr) - c.radius;
+      if (gap >= skin_) {
+        safe = std::min(safe, gap);
+        continue;
+      }
+      for (int i = c.begin; i < c.end; ++i) {
+        const double d = box_distance(X_BA * to_simtk(from.points[i]), table_half_, nullptr);
+        if (d < skin_) skin.push_back(i);
+        else safe = std::min(safe, d);
+      }
     }
   } else {
     // A cluster whose sphere stays farther than the skin from B's bounding box has no candidates; the rest are
     // looked up in B's field.
     const ContactGeometry& gb = *bodies_[s.into].geometry;
-    const Eigen::Vector3d lo = gb.box_min.array() - skin_, hi = gb.box_max.array() + skin_;
     for (const auto& c : from.clusters) {
       const Eigen::Vector3d cluster_B = to_eigen(X_BA * to_simtk(c.centre));
-      const double gap2 = (cluster_B.cwiseMax(lo).cwiseMin(hi) - cluster_B).squaredNorm();
-      if (gap2 > c.radius * c.radius) continue;
-      for (int i = c.begin; i < c.end; ++i)
-        if (gb.field->distance(to_eigen(X_BA * to_simtk(from.points[i]))) < skin_) skin.push_back(i);
+      const double gap = (cluster_B.cwiseMax(gb.box_min).cwiseMin(gb.box_max) - cluster_B).norm() - c.radius;
+      if (gap >= skin_) {
+        safe = std::min(safe, gap);
+        continue;
+      }
+      for (int i = c.begin; i < c.end; ++i) {
+        const double d = gb.field->distance(to_eigen(X_BA * to_simtk(from.points[i])));
+        if (d < skin_) skin.push_back(i);
+        else safe = std::min(safe, d * kInvSqrt3);
+      }
     }
   }
+  s.safe_travel = safe;
   // Points leaving the skin are not touching; their anchors lapse. Only old skin points can hold an anchor.
   s.mark.resize(from.points.size(), 0);
   for (int i : skin) s.mark[i] = 1;
@@ -203,9 +234,9 @@ void ContactForces::commit(const SimTK::State& state) {
         s.anchor[i] = s.proposed[i];
       }
       s.full_pass_uncommitted = false;
-      // Rebuild before any point can have moved half the skin: a point outside it cannot reach contact unseen.
+      // Rebuild before a point outside the skin could reach contact unseen.
       const double travel = travel_bound(relative_pose(s), s.X_BA_scanned, points_of(s));
-      if (travel > 0.5 * skin_) refresh_skin(s);
+      if (travel > 0.9 * s.safe_travel) refresh_skin(s);
     }
 }
 
@@ -216,12 +247,13 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
     const Pair& pair = pairs_[pi];
     const ContactMaterial& m = pair.material;
     pair.touching = false;
+    pair.depth = 0;
     const double share = pair.sides.size() == 2 ? 0.5 : 1.0;  // each side carries half of a two-sided contact
     for (const Side& s : pair.sides) {
       if (s.skin.empty()) continue;
       const Body& A = bodies_[s.from];
-      const bool half_space = s.into == kHalfSpace;
-      const ContactGeometry& ga = half_space ? *A.table_geometry : *A.geometry;
+      const bool on_table = s.into == kTable;
+      const ContactGeometry& ga = on_table ? *A.table_geometry : *A.geometry;
       // Poses and velocities once per side; point velocities and the resultant wrench by hand (per-point Simbody
       // calls cost more than the contact law itself).
       const SimTK::Transform& X_WA = X_W_[s.from];
@@ -229,10 +261,12 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       SimTK::Transform X_WB;
       SimTK::SpatialVec V_WB(SimTK::Vec3(0), SimTK::Vec3(0));
       const ContactGeometry* gb = nullptr;
-      if (!half_space) {
+      if (!on_table) {
         X_WB = X_W_[s.into];
         V_WB = V_W_[s.into];
         gb = bodies_[s.into].geometry;
+      } else {
+        X_WB = X_WT_;
       }
       const SimTK::Transform X_BW = ~X_WB;
       const double w = ga.point_area * share;
@@ -249,8 +283,10 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         const SimTK::Vec3 p_W = X_WA * to_simtk(ga.points[i]);
         SimTK::Vec3 n_W(0, 0, 1);
         double d;
-        if (half_space) {
-          d = p_W[2];
+        if (on_table) {
+          SimTK::Vec3 n_T(0, 0, 1);
+          d = box_distance(X_BW * p_W, table_half_, &n_T);
+          n_W = X_WB.R() * n_T;
         } else {
           Eigen::Vector3d grad;
           d = gb->field->distance(to_eigen(X_BW * p_W), &grad);
@@ -271,13 +307,14 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
           deepest_pair_ = static_cast<int>(pi);
         }
         pair.touching = true;
+        pair.depth = std::max(pair.depth, depth);
         const SimTK::Vec3 r_a = p_W - X_WA.p(), r_b = p_W - X_WB.p();
         const SimTK::Vec3 v_rel = (V_WA[1] + SimTK::cross(V_WA[0], r_a)) - (V_WB[1] + SimTK::cross(V_WB[0], r_b));
         const double v_n = SimTK::dot(v_rel, n_W);
         const double f_n =
             m.stiffness * w * depth * (1 + depth / m.stiffening) * std::max(0.0, 1 - m.dissipation * v_n);
         // Bristle: stretch from the anchor (in B, carried with it), tangential part only.
-        const SimTK::Vec3 q_W = s.stuck[i] ? (half_space ? to_simtk(s.anchor[i]) : X_WB * to_simtk(s.anchor[i])) : p_W;
+        const SimTK::Vec3 q_W = s.stuck[i] ? X_WB * to_simtk(s.anchor[i]) : p_W;
         SimTK::Vec3 stretch = p_W - q_W;
         stretch -= SimTK::dot(stretch, n_W) * n_W;
         const SimTK::Vec3 v_t = v_rel - v_n * n_W;
@@ -290,7 +327,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
           if (len > allowed) new_anchor_W = p_W - stretch * (allowed / len);  // slide the anchor along
         }
         s.proposed_stuck[i] = 1;
-        s.proposed[i] = to_eigen(half_space ? new_anchor_W : X_BW * new_anchor_W);
+        s.proposed[i] = to_eigen(X_BW * new_anchor_W);
         const SimTK::Vec3 f_W = f_n * n_W + f_t;
         force_a += f_W;
         torque_a += SimTK::cross(r_a, f_W);
@@ -300,7 +337,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       }
       if (body_forces) {
         (*body_forces)[A.mobod] += SimTK::SpatialVec(torque_a, force_a);
-        if (!half_space) (*body_forces)[bodies_[s.into].mobod] += SimTK::SpatialVec(torque_b, force_b);
+        if (!on_table) (*body_forces)[bodies_[s.into].mobod] += SimTK::SpatialVec(torque_b, force_b);
       }
     }
   }
@@ -318,5 +355,6 @@ std::vector<ContactSample> ContactForces::contacts(const SimTK::State& state) co
 }
 
 bool ContactForces::pair_touching(int pair) const { return pairs_[pair].touching; }
+double ContactForces::pair_depth(int pair) const { return pairs_[pair].depth; }
 
 }  // namespace glab

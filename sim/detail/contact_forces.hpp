@@ -3,15 +3,16 @@
 //
 // Each body has surface sample points (area-weighted) and, when it can be penetrated, a signed distance field. For a
 // pair (A, B), A's points are tested in B's field and B's in A's, each with half its area, so concave shapes
-// (a cutout cradling a cylinder) act as they are. The table is an analytic half-space z <= 0.
+// (a cutout cradling a cylinder) act as they are. The table is an analytic box (its exact signed distance), so
+// nothing rests on air beyond its edges.
 // Per penetrating point of area w and depth d: normal pressure k w d (1 + c v_in), v_in the approach speed; friction
 // from an elastic-plastic "bristle" anchored where the point first touched: a tangential spring-damper capped at
 // mu f_n. The anchor slides along when the cap is reached, so a held object does not creep (regularised Coulomb
 // creeps), which is what makes fixed-step explicit integration usable. Anchors change only between steps (commit()).
 // A skin list per side (points within `skin` of contact) keeps the cost to the contact zone. A side's list is rebuilt
-// only once its two bodies have moved relative to each other by half the skin since the last rebuild, a bound
-// taken from their actual relative pose, so bodies at rest with each other (a held object, the neighbours on the
-// table) are not re-scanned at all. Within the skin, a force evaluation looks only at the points that were within
+// only once its two bodies have moved relative to each other (a bound from their actual relative pose) as far as
+// the nearest point outside the skin was from contact, so bodies at rest with each other (a held object, the
+// neighbours on the table) or far apart are seldom re-scanned. Within the skin, a force evaluation looks only at the points that were within
 // kActiveMargin at its last full pass, until the bodies have moved by half of that: the others cannot touch yet.
 // Both bounds are exact (the trilinear field changes by at most sqrt(3) times a point's travel), so the forces are
 // the same as testing every point every time.
@@ -28,17 +29,22 @@ namespace glab {
 
 class ContactForces : public SimTK::Force::Custom::Implementation {
  public:
-  static constexpr int kHalfSpace = -1;  // body index for the table
+  static constexpr int kTable = -1;  // body index for the table
   static constexpr double kActiveMargin = 0.6e-3;  // m
 
   // `skin`: candidate distance (m).
   ContactForces(const SimTK::SimbodyMatterSubsystem& matter, double skin) : matter_(matter), skin_(skin) {}
 
+  // The table: a fixed box of half extents `half_size` centred at X_WT.
+  void set_table(const SimTK::Transform& X_WT, const SimTK::Vec3& half_size) {
+    X_WT_ = X_WT;
+    table_half_ = half_size;
+  }
   // Bodies by their mobilized-body index; returns the handle used in pairs.
   // `table_geometry` (coarser points) is what touches the table; by default the body's own.
   int add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry,
                const ContactGeometry* table_geometry = nullptr);
-  // A pair; body_b may be kHalfSpace. Returns the pair index.
+  // A pair; body_b may be kTable. Returns the pair index.
   int add_pair(int body_a, int body_b, const ContactMaterial& material);
 
   // Between steps: accept the anchors the last force evaluation proposed; rebuild the skin lists of the sides
@@ -51,6 +57,7 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   double max_penetration() const { return max_depth_; }                  // since reset()
   int deepest_pair() const { return deepest_pair_; }
   bool pair_touching(int pair) const;                                   // at the last evaluation
+  double pair_depth(int pair) const;                                    // deepest point, at the last evaluation
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -70,7 +77,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     std::vector<char> stuck;            // anchor valid
     mutable std::vector<Eigen::Vector3d> proposed;
     mutable std::vector<char> proposed_stuck;
-    SimTK::Transform X_BA_scanned;  // the relative pose at the last rebuild (B = world for the table)
+    SimTK::Transform X_BA_scanned;  // the relative pose at the last rebuild (B = the table's frame for the table)
+    double safe_travel = 0;         // how far A may move in B from there before the skin must be rebuilt
     // Of the skin, the points within kActiveMargin at the last full pass over it, and the pose of that pass.
     mutable std::vector<int> active;
     mutable SimTK::Transform X_BA_active;
@@ -82,6 +90,7 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     ContactMaterial material;
     std::vector<Side> sides;
     mutable bool touching = false;
+    mutable double depth = 0;
   };
   // Forces at `state`: added to `body_forces` and/or listed in `samples` (either may be null).
   void evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
@@ -97,6 +106,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   double skin_;
   std::vector<Body> bodies_;
   std::vector<Pair> pairs_;
+  SimTK::Transform X_WT_;
+  SimTK::Vec3 table_half_{1e3, 1e3, 1e3};
   mutable std::vector<SimTK::Transform> X_W_;
   mutable std::vector<SimTK::SpatialVec> V_W_;
   mutable double max_depth_ = 0;
