@@ -5,6 +5,7 @@
 #   ./setup.sh test         install, build, run the whole test suite in Release and again under ASan + UBSan
 #   ./setup.sh install      the packages only
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
+#   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
 # With CI=true in the environment, compiler warnings are errors.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -18,13 +19,13 @@ JOBS=$(nproc 2>/dev/null || echo 2)
 WERROR=OFF
 [[ "${CI:-}" == "true" ]] && WERROR=ON
 
-install_packages() {
-  local missing=()
-  for p in "${PACKAGES[@]}"; do
+install_packages() {  # [extra packages...]
+  local missing=() wanted=("${PACKAGES[@]}" "$@")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if ((${#missing[@]} == 0)); then
-    echo "setup: all ${#PACKAGES[@]} Debian packages are present"
+    echo "setup: all ${#wanted[@]} Debian packages are present"
     return
   fi
   echo "setup: installing ${missing[*]}"
@@ -52,6 +53,10 @@ case "${1:-}" in
     build/runner/gripperlab finger --export out/quickstart/standard | tee out/quickstart/finger.txt
     build/runner/gripperlab finger --json >out/quickstart/finger.json
     echo "setup: quickstart done: out/quickstart/finger.txt, finger.json, standard-left.stl, standard-right.stl" ;;
+  bench)
+    install_packages libmujoco-dev libode-dev
+    build build Release
+    tests/bench/run_simulation_bench.sh build "${2:-100}" ;;
   test)
     install_packages
     build build Release
@@ -60,6 +65,6 @@ case "${1:-}" in
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" ;;
   *)
-    sed -n '2,9p' "$0"
+    sed -n '2,10p' "$0"
     exit 1 ;;
 esac

@@ -6,6 +6,7 @@ add_library(runner
   context_io.cpp
   commands/plan_command.cpp
   commands/simulate_command.cpp
+  commands/bench_command.cpp
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
 target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})

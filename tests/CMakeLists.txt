@@ -48,5 +48,3 @@ add_dependencies(runner_tests gripperlab)
 # Benchmarks: programs that print their figures (never timed tests). Built with the tests, run by hand.
 add_executable(planning_bench bench/planning_bench.cpp)
 target_link_libraries(planning_bench PRIVATE sim gripperlab_warnings)
-add_executable(simulation_bench bench/simulation_bench.cpp)
-target_link_libraries(simulation_bench PRIVATE sim gripperlab_warnings)

@@ -77,6 +77,32 @@ TEST(GraspSimulator, ObjectAtRestOnTheTableStaysPut) {
   EXPECT_LT(r.max_penetration, 0.5e-3);
 }
 
+// The table is a box, not a half-space: an object standing past its edge falls freely, 1/2 g t^2.
+TEST(GraspSimulator, ObjectPastTheTableEdgeFallsFreely) {
+  Reference ref;
+  ref.scene.table.X_WB.translation().x() += 1.0;  // the cylinder now stands over air
+  const GraspRecord r = ref.run(Reference::side_grasp(0.2));
+  ASSERT_EQ(r.outcome, Outcome::missed) << r.end_reason;
+  const double fall = 0.5 * 9.81 * r.sim_time * r.sim_time;
+  EXPECT_NEAR(r.object_displacement, fall, 0.01 * fall);
+}
+
+// Fingers whose opening (20 mm) is narrower than the cylinder (40 mm) come down on its top face: the arm drives it
+// into the table, which is a collision, not a physics failure.
+TEST(GraspSimulator, PressingAnObjectIntoTheTableIsCollision) {
+  Reference ref;
+  ref.gripper.design.stroke = 0.02;
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  X_WG.linear().col(0) = Eigen::Vector3d::UnitY();   // closing along y
+  X_WG.linear().col(1) = Eigen::Vector3d::UnitX();
+  X_WG.linear().col(2) = -Eigen::Vector3d::UnitZ();  // approaching from above
+  X_WG.translation() << 0, 0, 0.03;
+  const GraspRecord r = ref.run(X_WG);
+  EXPECT_EQ(r.outcome, Outcome::collision) << outcome_name(r.outcome) << ": " << r.end_reason;
+  EXPECT_NE(r.end_reason.find("pressed"), std::string::npos) << r.end_reason;
+  EXPECT_EQ(r.close_start, 0.0);  // stopped during the approach
+}
+
 TEST(GraspSimulator, FingerDrivenIntoAFixedObstacleIsCollision) {
   Reference ref;
   FixedBox wall;  // in the right finger's path (it sweeps y = 0.03..0.05 along +x)

@@ -1,0 +1,153 @@
+// gripperlab bench: the simulation benchmark (issue "speed"). One core, one line per scenario:
+//   reference      the reference grasp of ../shared/reference/physics-measurements.md: the fixed 1.517 s script,
+//                  grasp 0 nominal, the rest offset by up to +-3 mm in x, y and +-5 mm in z (as the peers do);
+//   rotorcap-side  planned side grasps of the rotorcap in the rotor scene with the default finger, GripperLab's own
+//                  protocol (kinematic approach to 3 mm before contact, early end of the close and the hold).
+// With --mujoco / --ode (the peer programs of ../shared/peers/mujoco-ode, built by tests/bench/run_simulation_bench.sh)
+// each peer runs the same reference batch right after ours, and the ratio of means is printed (the peers print
+// only a mean).
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+
+#include "geometry/objects.hpp"
+#include "runner/commands/commands.hpp"
+#include "sim/grasp_planner.hpp"
+#include "sim/grasp_simulator.hpp"
+#include "sim/reference_scene.hpp"
+
+namespace glab {
+namespace {
+
+struct BenchArgs {
+  int grasps = 100;
+  std::string scenario = "all";
+  std::string mujoco, ode;
+  bool verbose = false;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+double mean_ms(const std::vector<GraspRecord>& records) {
+  double sum = 0;
+  for (const auto& r : records) sum += r.wall_ms;
+  return records.empty() ? 0 : sum / static_cast<double>(records.size());
+}
+
+void report(const char* name, const std::vector<GraspRecord>& records) {
+  std::vector<double> ms, steps, hull, creep;
+  std::map<std::string, int> outcomes;
+  double penetration = 0;
+  int success = 0;
+  for (const auto& r : records) {
+    ms.push_back(r.wall_ms);
+    steps.push_back(static_cast<double>(r.steps));
+    outcomes[outcome_name(r.outcome)]++;
+    if (r.outcome == Outcome::success) {
+      ++success;
+      creep.push_back(r.hold_creep);
+      hull.push_back(r.wrench_ms);
+    }
+    if (r.outcome != Outcome::unstable) penetration = std::max(penetration, r.max_penetration);
+  }
+  std::printf("scenario=%s ms_per_grasp_median=%.1f ms_per_grasp_mean=%.1f wrench_hull_ms_median=%.1f success=%d/%zu "
+              "steps_median=%.0f creep_max_mm=%.4f penetration_max_mm=%.3f outcomes=",
+              name, median(ms), mean_ms(records), median(hull), success, records.size(), median(steps),
+              creep.empty() ? 0.0 : *std::max_element(creep.begin(), creep.end()) * 1e3, penetration * 1e3);
+  bool first = true;
+  for (const auto& [k, v] : outcomes) {
+    std::printf("%s%s:%d", first ? "" : ",", k.c_str(), v);
+    first = false;
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+// Runs a peer program and reads its "mean_ms_per_grasp=X"; negative when it did not run.
+double run_peer(const std::string& program, int grasps) {
+  const std::string cmd = "'" + program + "' N=" + std::to_string(grasps) + " 2>&1";
+  double ms = -1;
+  if (FILE* pipe = popen(cmd.c_str(), "r")) {
+    char line[4096];
+    while (std::fgets(line, sizeof line, pipe))
+      if (const char* at = std::strstr(line, "mean_ms_per_grasp=")) ms = std::atof(at + std::strlen("mean_ms_per_grasp="));
+    if (pclose(pipe) != 0) ms = -1;
+  }
+  return ms;
+}
+
+void run(const BenchArgs& args) {
+  if (args.scenario == "all" || args.scenario == "reference") {
+    const ReferenceSetup ref = reference_setup();
+    const GraspSimulator sim(ref.scene, ref.gripper, ref.settings, 10);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<GraspRecord> records;
+    for (int k = 0; k < args.grasps; ++k) {
+      const double dx = k ? 0.003 * u(rng) : 0, dy = k ? 0.003 * u(rng) : 0, dz = k ? 0.005 * u(rng) : 0;
+      records.push_back(sim.simulate(reference_grasp(dx, dy, 0.03 + dz)));
+      if (args.verbose)
+        std::printf("  grasp %d: %s (%s) t=%.3f steps=%zu ms=%.1f\n", k, outcome_name(records.back().outcome),
+                    records.back().end_reason.c_str(), records.back().sim_time, records.back().steps,
+                    records.back().wall_ms);
+    }
+    report("reference", records);
+    for (const auto& [name, program] : {std::pair{"mujoco", args.mujoco}, std::pair{"ode", args.ode}}) {
+      if (program.empty()) continue;
+      const double peer = run_peer(program, args.grasps);
+      if (peer > 0)
+        std::printf("peer=%s ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f\n", name, peer,
+                    mean_ms(records), mean_ms(records) / peer);
+      else
+        std::printf("peer=%s unavailable (%s did not run)\n", name, program.c_str());
+      std::fflush(stdout);
+    }
+  }
+  if (args.scenario == "all" || args.scenario == "rotorcap-side") {
+    SceneObject cap;
+    cap.name = "rotorcap";
+    cap.mesh = std::make_shared<const TriangleMesh>(resolve_object("rotorcap").mesh);
+    const Scene scene = builtin_scene("rotor", cap);
+    const Gripper gripper;
+    const Task task = builtin_task("side");
+    PlannerSettings ps;
+    ps.target_count = static_cast<std::size_t>(args.grasps);
+    const GraspPlan plan = plan_grasps(scene, gripper, task, ps);
+    const GraspSimulator sim(scene, gripper, SimulationSettings{}, task.interference_limit);
+    std::vector<GraspRecord> records;
+    for (const auto& t : plan.filtered_targets) {
+      records.push_back(sim.simulate(scene.target.X_WO * t.X_OG));
+      if (args.verbose)
+        std::printf("  grasp %llu: %s (%s) close=%.3f lift=%.3f end=%.3f steps=%zu ms=%.1f\n",
+                    static_cast<unsigned long long>(t.index), outcome_name(records.back().outcome),
+                    records.back().end_reason.c_str(), records.back().close_start, records.back().lift_start,
+                    records.back().sim_time, records.back().steps, records.back().wall_ms);
+    }
+    report("rotorcap-side", records);
+  }
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time the grasp simulation on one core; print one line per scenario");
+  cmd->add_option("-n,--grasps", args->grasps, "Grasps per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--scenario", args->scenario, "all, reference or rotorcap-side")
+      ->check(CLI::IsMember({"all", "reference", "rotorcap-side"}))
+      ->capture_default_str();
+  cmd->add_option("--mujoco", args->mujoco, "The MuJoCo peer program (grasp_mj) to run on the reference batch");
+  cmd->add_option("--ode", args->ode, "The ODE peer program (grasp_ode) to run on the reference batch");
+  cmd->add_flag("--verbose", args->verbose, "One line per grasp");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace glab
