@@ -17,6 +17,8 @@ add_library(sim
   grasp_planner.cpp
   grasp_quality.cpp
   grasp_batch.cpp
+  quality_indices.cpp
+  evaluation.cpp
   reference_scene.cpp
   $<TARGET_OBJECTS:sim_simbody>)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -36,7 +36,9 @@ gripperlab_test(sim_tests
   sim/grasp_filter_test.cpp
   sim/grasp_planner_test.cpp
   sim/grasp_simulator_test.cpp
-  sim/grasp_quality_test.cpp)
+  sim/grasp_quality_test.cpp
+  sim/quality_indices_test.cpp
+  sim/evaluation_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
