@@ -4,14 +4,20 @@ add_library(runner
   cli.cpp
   design_io.cpp
   context_io.cpp
+  optimizer.cpp
   commands/plan_command.cpp
   commands/simulate_command.cpp
   commands/bench_command.cpp
+  commands/evaluation_io.cpp
+  commands/evaluate_command.cpp
+  commands/optimize_command.cpp
+  commands/slice_command.cpp
+  commands/sweep_command.cpp
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
 target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(runner PUBLIC geometry sim nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp CLI11::CLI11 gripperlab_warnings)
+                      PRIVATE yaml-cpp CLI11::CLI11 NLopt::nlopt gripperlab_warnings)
 
 add_executable(gripperlab main.cpp)
 target_link_libraries(gripperlab PRIVATE runner gripperlab_warnings)

@@ -34,6 +34,10 @@ int run_cli(int argc, char** argv) {
   add_mesh_info_command(app);
   add_plan_command(app);
   add_simulate_command(app);
+  add_evaluate_command(app);
+  add_optimize_command(app);
+  add_slice_command(app);
+  add_sweep_command(app);
   add_bench_command(app);
   try {
     app.parse(argc, argv);

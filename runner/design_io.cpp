@@ -54,15 +54,15 @@ bool parse_number(const std::string& text, double& out) {
   return ec == std::errc() && ptr == last && first != last;
 }
 
-void set_user_value(FingerDesign& d, const ParameterInfo& p, double value) {
-  d.*(p.field) = p.is_angle() ? value * kDeg : value;
-}
-
 std::string location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1);
 }
 
 }  // namespace
+
+void set_user_value(FingerDesign& d, const ParameterInfo& p, double value) {
+  d.*(p.field) = p.is_angle() ? value * kDeg : value;
+}
 
 double user_value(const FingerDesign& d, const ParameterInfo& p) {
   return p.is_angle() ? d.*(p.field) / kDeg : d.*(p.field);

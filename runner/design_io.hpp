@@ -19,8 +19,9 @@ FingerDesign parse_design_yaml(const std::string& text, const std::string& sourc
 // "cut_angle=90" (degrees for angles). Throws InputError for an unknown name or a value that is not a number.
 void apply_override(FingerDesign& design, const std::string& assignment);
 
-// A parameter's value in user units (degrees for angles).
+// A parameter's value in user units (degrees for angles), and setting one from user units.
 double user_value(const FingerDesign& design, const ParameterInfo& p);
+void set_user_value(FingerDesign& design, const ParameterInfo& p, double value);
 
 nlohmann::json design_to_json(const FingerDesign& design);  // user units
 std::string design_to_yaml(const FingerDesign& design);     // loadable by load_design_file

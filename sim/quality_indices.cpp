@@ -60,8 +60,9 @@ Interval wilson_interval(std::size_t k, std::size_t n) {
   const double centre = (p + z * z / (2 * nn)) / denom;
   const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / denom;
   r.value = p;
-  r.low = std::max(0.0, centre - half);
-  r.high = std::min(1.0, centre + half);
+  // The closed form is exact at k = 0 and k = n (low 0, high 1); rounding would put them 1e-17 off.
+  r.low = k == 0 ? 0.0 : std::clamp(centre - half, 0.0, p);
+  r.high = k == n ? 1.0 : std::clamp(centre + half, p, 1.0);
   return r;
 }
 

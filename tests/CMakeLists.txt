@@ -44,6 +44,7 @@ set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
   runner/design_io_test.cpp
   runner/context_io_test.cpp
+  runner/optimizer_test.cpp
   runner/cli_test.cpp)
 add_dependencies(runner_tests gripperlab)
 

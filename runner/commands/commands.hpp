@@ -17,6 +17,10 @@ void add_mesh_info_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
+void add_optimize_command(CLI::App& app);
+void add_slice_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 // --design FILE and --set NAME=VALUE, shared by every command that takes a finger design.
 struct DesignArgs {

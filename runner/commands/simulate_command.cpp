@@ -1,6 +1,4 @@
 // gripperlab simulate: plan grasps, then simulate each one and count the outcomes.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,7 +10,7 @@
 #include <thread>
 
 #include "geometry/errors.hpp"
-#include "runner/commands/commands.hpp"
+#include "runner/commands/evaluation_io.hpp"
 #include "runner/design_io.hpp"
 #include "sim/grasp_batch.hpp"
 #include "sim/grasp_planner.hpp"
@@ -29,16 +27,9 @@ struct SimulateArgs {
   bool json = false;
 };
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json pose(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.rotation());
-  return {{"position", vec(X.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
 void run(const SimulateArgs& args) {
   const LoadedContext ctx = load_context(args.context);
-  const int threads =
-      args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolve_threads(args.threads);
   PlannerSettings ps;
   ps.target_count = args.grasps;
   ps.seed = args.seed;
@@ -50,19 +41,11 @@ void run(const SimulateArgs& args) {
   std::vector<Eigen::Isometry3d> poses;
   for (const auto& g : plan.filtered_targets) poses.push_back(ctx.scene.target.X_WO * g.X_OG);
 
-  // Progress on a terminal only; logs stay quiet.
-  const bool tty = ::isatty(STDERR_FILENO);
-  std::mutex print;
+  Progress progress("simulated grasps");
   const auto t2 = std::chrono::steady_clock::now();
-  const auto records = simulate_grasps(simulator, poses, threads, [&](std::size_t done, std::size_t total) {
-    if (!tty) return;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-    const double rate = static_cast<double>(done) / s;
-    const std::lock_guard<std::mutex> lock(print);
-    std::fprintf(stderr, "\rsimulated %zu/%zu grasps, %.1f/s, ETA %.0f s   ", done, total, rate,
-                 static_cast<double>(total - done) / std::max(rate, 1e-9));
-    if (done == total) std::fprintf(stderr, "\n");
-  });
+  const auto records = simulate_grasps(simulator, poses, threads,
+                                       [&](std::size_t done, std::size_t total) { progress(done, total); });
+  progress.finish();
   const auto t3 = std::chrono::steady_clock::now();
 
   std::map<std::string, int> outcomes;
@@ -86,27 +69,9 @@ void run(const SimulateArgs& args) {
   if (!args.out.empty()) {
     nlohmann::json out = stats;
     for (std::size_t i = 0; i < records.size(); ++i) {
-      const GraspRecord& r = records[i];
-      nlohmann::json g = {{"index", plan.filtered_targets[i].index},
-                          {"outcome", outcome_name(r.outcome)},
-                          {"end_reason", r.end_reason},
-                          {"X_WG", pose(poses[i])},
-                          {"X_GO_before", pose(r.X_GO_before)},
-                          {"X_GO_after", pose(r.X_GO_after)},
-                          {"interference", r.interference},
-                          {"slip_m", r.slip},
-                          {"lift_gain_m", r.lift_gain},
-                          {"wrench_epsilon", r.wrench.epsilon},
-                          {"wrench_volume", r.wrench.volume},
-                          {"sim_time_s", r.sim_time},
-                          {"steps", r.steps},
-                          {"wall_ms", r.wall_ms},
-                          {"max_penetration_m", r.max_penetration}};
-      for (std::size_t c = 0; c < r.object_contacts.size(); ++c)
-        g["contacts"].push_back({{"point", vec(r.object_contacts[c].point_W)},
-                                 {"normal", vec(r.object_contacts[c].normal_W)},
-                                 {"force", vec(r.object_contacts[c].force_W)},
-                                 {"finger", r.contact_finger[c]}});
+      nlohmann::json g = record_to_json(records[i]);
+      g["index"] = plan.filtered_targets[i].index;
+      g["X_WG"] = pose_to_json(poses[i]);
       out["records"].push_back(g);
     }
     std::ofstream file(args.out);

@@ -138,6 +138,81 @@ TEST(Cli, BenchPrintsOneLinePerScenarioAndSaysWhenAPeerIsMissing) {
   EXPECT_NE(bad.err.find("nowhere"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, EvaluateReportsEveryIndexWithItsIntervalAndTheSetSizes) {
+  const CommandResult r = run_gripperlab("evaluate --object cylinder --task side -n 3 --json --stress-limit 25e6");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"S", "R", "C", "W", "A"}) {
+    const auto& i = j["indices"][k];
+    EXPECT_LE(i["low"].get<double>(), i["value"].get<double>()) << k;
+    EXPECT_GE(i["high"].get<double>(), i["value"].get<double>()) << k;
+    EXPECT_TRUE(i.contains("n")) << k;
+  }
+  EXPECT_EQ(j["sets"]["simulated"].get<int>(), 3);
+  EXPECT_EQ(j["indices"]["outcomes"]["total"].get<int>(), 3);
+  EXPECT_EQ(j["sets"]["perturbed"].get<int>(), j["indices"]["outcomes"]["success"].get<int>());
+  EXPECT_GT(j["indices"]["zeta"].get<double>(), 0.0);  // 25 MPa: the standard finger's 1.2 MPa passes
+  const CommandResult bad = run_gripperlab("evaluate --object cylinder --weights S=1,X=2");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("unknown index 'X'"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, OptimizeWritesEveryEvaluationAndALoadableBestDesign) {
+  const auto dir = test::temp_dir();
+  const CommandResult r = run_gripperlab(
+      "optimize --object cylinder --task side -n 2 --params cut_depth,cut_angle --bounds cut_angle=60:120 "
+      "--seed-designs 2 --max-evaluations 3 --stress-limit 25e6 --weights S=1,W=1 --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream log(dir / "evaluations.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(log, line); ++lines) {
+    const auto t = nlohmann::json::parse(line);
+    EXPECT_EQ(t["number"].get<int>(), lines);
+    const double angle = t["design"]["cut_angle"].get<double>();  // degrees in files
+    EXPECT_GE(angle, 60 - 1e-9);
+    EXPECT_LE(angle, 120 + 1e-9);
+  }
+  EXPECT_GE(lines, 3);  // the seeds and at least one Nelder-Mead step
+  EXPECT_LE(lines, 2 + 1 + 3);
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  EXPECT_GE(summary["best"]["Q"].get<double>(), summary["start"]["Q"].get<double>());
+  const CommandResult finger = run_gripperlab("finger --json --design " + (dir / "best.yaml").string());
+  ASSERT_EQ(finger.status, 0) << finger.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "best-left.stl"));
+  const CommandResult bad = run_gripperlab("optimize --object cylinder --params cut_depth --bounds cut_angle=0:90");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("not among --params"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, SliceWritesOneRowPerPoint) {
+  const auto dir = test::temp_dir();
+  const CommandResult r = run_gripperlab("slice --object cylinder --task side -n 2 --param cut_depth --from 0 --to 0.01 "
+                                         "--steps 2 --out " + (dir / "s.csv").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream csv(dir / "s.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("cut_depth,S,S_low,S_high,", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(csv, row)) ++rows;
+  EXPECT_EQ(rows, 2);
+}
+
+TEST(Cli, SweepClassifiesEveryOffsetGrasp) {
+  const auto dir = test::temp_dir();
+  const CommandResult r = run_gripperlab("sweep --object cylinder --task side --offset x:0:0.004:0.002 --json --out " +
+                                         (dir / "w.csv").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["grasps"].get<int>(), 3);
+  int total = 0;
+  for (const auto& [k, v] : j["classes"].items()) total += v["count"].get<int>();
+  EXPECT_EQ(total, 3);
+  const CommandResult bad = run_gripperlab("sweep --object cylinder --offset q:0:1:0.1");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("unknown axis 'q'"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, InvalidDesignWithJsonSaysValidFalse) {
   const CommandResult r = run_gripperlab("finger --set cut_depth=0.03 --json");
   EXPECT_EQ(r.status, 2);

@@ -1,0 +1,181 @@
+#include "runner/commands/evaluation_io.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <thread>
+
+#include "runner/design_io.hpp"
+
+namespace glab {
+namespace {
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json interval_json(const Interval& i) {
+  return {{"value", i.value}, {"low", i.low}, {"high", i.high}, {"n", i.n}};
+}
+
+nlohmann::json counts_json(const OutcomeCounts& c) {
+  return {{"success", c.success},   {"missed", c.missed},           {"dropped", c.dropped},
+          {"slipped", c.slipped},   {"collision", c.collision},     {"interference", c.interference},
+          {"unstable", c.unstable}, {"total", c.total()}};
+}
+
+}  // namespace
+
+void add_evaluation_options(CLI::App& cmd, EvaluationArgs& args, const std::string& default_weights) {
+  if (!default_weights.empty()) args.weights = default_weights;
+  cmd.add_option("-n,--grasps", args.grasps, "Filtered targets to simulate per evaluation")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  cmd.add_option("--seed", args.seed, "Random seed (planning, perturbations, bootstrap)")->capture_default_str();
+  cmd.add_option("--threads", args.threads, "Worker threads (0: one per core); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  cmd.add_option("--weights", args.weights, "Weights of Q (eq. 15), e.g. S=0,R=0,A=1,C=0,W=1,zeta=0.01,V=0.01")
+      ->capture_default_str();
+  cmd.add_option("--stress-limit", args.stress_limit, "sigma_limit of the stress index zeta, Pa")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--volume-limit", args.volume_limit_cm3, "Vmax of the volume index V, cm^3 per finger")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+int resolve_threads(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+EvaluationSettings evaluation_settings(const EvaluationArgs& args) {
+  EvaluationSettings s;
+  s.grasps = args.grasps;
+  s.seed = args.seed;
+  s.threads = resolve_threads(args.threads);
+  s.weights = parse_weights(args.weights, Weights{0, 0, 0, 0, 0, 0, 0});
+  s.limits.stress_limit = args.stress_limit;
+  s.limits.max_volume = args.volume_limit_cm3 * 1e-6;
+  return s;
+}
+
+Progress::Progress(std::string what)
+    : what_(std::move(what)), tty_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+
+void Progress::operator()(std::size_t done, std::size_t total) {
+  if (!tty_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = static_cast<double>(done) / std::max(s, 1e-9);
+  std::fprintf(stderr, "\r%s %zu/%zu, %.1f/s, ETA %.0f s   ", what_.c_str(), done, total, rate,
+               static_cast<double>(total > done ? total - done : 0) / std::max(rate, 1e-9));
+  open_ = true;
+}
+
+void Progress::finish() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (tty_ && open_) std::fprintf(stderr, "\n");
+  open_ = false;
+}
+
+nlohmann::json pose_to_json(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  return {{"position", vec(X.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+nlohmann::json record_to_json(const GraspRecord& r) {
+  nlohmann::json g = {{"outcome", outcome_name(r.outcome)},
+                      {"end_reason", r.end_reason},
+                      {"X_GO_before", pose_to_json(r.X_GO_before)},
+                      {"X_GO_after", pose_to_json(r.X_GO_after)},
+                      {"interference", r.interference},
+                      {"slip_m", r.slip},
+                      {"hold_creep_m", r.hold_creep},
+                      {"lift_gain_m", r.lift_gain},
+                      {"wrench_epsilon", r.wrench.epsilon},
+                      {"wrench_volume", r.wrench.volume},
+                      {"sim_time_s", r.sim_time},
+                      {"steps", r.steps},
+                      {"wall_ms", r.wall_ms},
+                      {"max_penetration_m", r.max_penetration}};
+  for (std::size_t c = 0; c < r.object_contacts.size(); ++c)
+    g["contacts"].push_back({{"point", vec(r.object_contacts[c].point_W)},
+                             {"normal", vec(r.object_contacts[c].normal_W)},
+                             {"force", vec(r.object_contacts[c].force_W)},
+                             {"finger", r.contact_finger[c]}});
+  return g;
+}
+
+nlohmann::json indices_to_json(const Indices& x) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const PoseModel& m : x.pose_models)
+    models.push_back({{"members", m.members.size()},
+                      {"free_turn", m.free_turn},
+                      {"axis_G", vec(m.axis_G)},
+                      {"X_GO", pose_to_json(m.X_GO)},
+                      {"rms_before", m.rms_before},
+                      {"rms_after", m.rms_after},
+                      {"alignment", m.alignment}});
+  return {{"S", interval_json(x.S)},
+          {"R", interval_json(x.R)},
+          {"C", interval_json(x.C)},
+          {"W", interval_json(x.W)},
+          {"A", interval_json(x.A)},
+          {"V", x.V},
+          {"zeta", x.zeta},
+          {"Q", x.Q},
+          {"outcomes", counts_json(x.outcomes)},
+          {"perturbed_outcomes", counts_json(x.perturbed_outcomes)},
+          {"filtered_samples", x.filtered_samples},
+          {"pose_models", models}};
+}
+
+nlohmann::json evaluation_to_json(const Evaluation& e, bool records) {
+  nlohmann::json j = {{"design", design_to_json(e.design)},
+                      {"indices", indices_to_json(e.indices)},
+                      {"sets",
+                       {{"samples", e.plan.samples},
+                        {"targets", e.plan.targets},
+                        {"filtered_samples", e.plan.filtered_samples},
+                        {"filtered_targets", e.plan.filtered_targets},
+                        {"simulated", e.records.size()},
+                        {"perturbed", e.perturbed.size()}}},
+                      {"feasibility",
+                       {{"volume_m3", e.feasibility.volume},
+                        {"max_stress_pa", e.feasibility.max_stress},
+                        {"x_at_max_m", e.feasibility.x_at_max}}},
+                      {"wall_seconds", e.wall_s}};
+  if (records) {
+    for (std::size_t i = 0; i < e.records.size(); ++i) {
+      nlohmann::json g = record_to_json(e.records[i]);
+      g["index"] = e.targets[i].index;
+      j["records"].push_back(g);
+    }
+    for (std::size_t i = 0; i < e.perturbed.size(); ++i) {
+      nlohmann::json g = record_to_json(e.perturbed[i]);
+      g["perturbs"] = e.targets[e.perturbed_of[i]].index;
+      g["X_WG"] = pose_to_json(e.perturbed_X_WG[i]);
+      j["perturbed_records"].push_back(g);
+    }
+  }
+  return j;
+}
+
+std::string indices_summary(const Indices& x) {
+  char buf[1024];
+  std::string out;
+  auto line = [&](const char* name, const Interval& i, const char* what) {
+    std::snprintf(buf, sizeof buf, "  %-4s %.3f  [%.3f, %.3f]  n=%zu  %s\n", name, i.value, i.low, i.high, i.n, what);
+    out += buf;
+  };
+  line("S", x.S, "success");
+  line("R", x.R, "robustness (perturbed successes)");
+  line("C", x.C, "coverage");
+  line("W", x.W, "wrench (epsilon / mu)");
+  line("A", x.A, "alignment");
+  std::snprintf(buf, sizeof buf, "  V    %.3f  volume\n  zeta %.3f  stress\n  Q    %.4f\n", x.V, x.zeta, x.Q);
+  out += buf;
+  return out;
+}
+
+}  // namespace glab

@@ -1,0 +1,165 @@
+// gripperlab optimize: Nelder-Mead over chosen design parameters (runner/optimizer.hpp). Writes, into --out:
+//   evaluations.jsonl  one line per evaluation as it finishes (a stopped run keeps its work),
+//   best.yaml          the best design, loadable with --design,
+//   best-left.stl, best-right.stl,
+//   summary.json       settings, the best starting point and the best design with their indices.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "geometry/errors.hpp"
+#include "geometry/mesh_io.hpp"
+#include "runner/commands/evaluation_io.hpp"
+#include "runner/design_io.hpp"
+#include "runner/optimizer.hpp"
+
+namespace glab {
+namespace {
+
+struct OptimizeArgs {
+  ContextArgs context;
+  EvaluationArgs evaluation;
+  std::string params = "cut_depth,cut_angle,cut_tilt";
+  std::vector<std::string> bounds;  // NAME=LOW:HIGH in user units
+  OptimizerSettings optimizer;
+  std::string out = "out/optimize";
+  bool json = false;
+};
+
+nlohmann::json trial_json(const Trial& t) {
+  nlohmann::json j = {{"number", t.number}, {"phase", t.phase}, {"x", t.x},
+                      {"design", design_to_json(t.design)}, {"valid", t.valid}, {"Q", t.Q}};
+  if (!t.valid) j["invalid_reason"] = t.invalid_reason;
+  else j["indices"] = indices_to_json(t.indices);
+  if (t.phase == "seed") j["accepted"] = t.accepted;
+  return j;
+}
+
+void run(OptimizeArgs args) {
+  const LoadedContext ctx = load_context(args.context);
+  EvaluationSettings es = evaluation_settings(args.evaluation);
+  args.optimizer.parameters = parse_parameter_list(args.params);
+  for (const std::string& b : args.bounds) {
+    const auto eq = b.find('='), colon = b.find(':');
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+      throw InputError("--bounds '" + b + "': expected NAME=LOW:HIGH, e.g. cut_angle=0:180");
+    const std::string name = b.substr(0, eq);
+    auto it = std::find_if(args.optimizer.parameters.begin(), args.optimizer.parameters.end(),
+                           [&](const OptimizedParameter& p) { return name == p.info->name; });
+    if (it == args.optimizer.parameters.end())
+      throw InputError("--bounds '" + b + "': '" + name + "' is not among --params " + args.params);
+    char *end1 = nullptr, *end2 = nullptr;
+    const std::string lo_text = b.substr(eq + 1, colon - eq - 1), hi_text = b.substr(colon + 1);
+    const double lo = std::strtod(lo_text.c_str(), &end1), hi = std::strtod(hi_text.c_str(), &end2);
+    if (lo_text.empty() || hi_text.empty() || *end1 || *end2 || !(lo < hi))
+      throw InputError("--bounds '" + b + "': LOW and HIGH must be numbers with LOW < HIGH");
+    FingerDesign probe;
+    set_user_value(probe, *it->info, lo);
+    it->low = probe.*(it->info->field);
+    set_user_value(probe, *it->info, hi);
+    it->high = probe.*(it->info->field);
+  }
+  args.optimizer.seed = args.evaluation.seed;
+  const std::filesystem::path dir(args.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  std::ofstream log(dir / "evaluations.jsonl");
+  if (!log) throw InputError((dir / "evaluations.jsonl").string() + ": cannot open for writing");
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto evaluator = [&](const FingerDesign& d) {
+    Gripper g = ctx.gripper;
+    g.design = d;
+    return evaluate_design(ctx.scene, g, ctx.task, es).indices;  // the same seed every time: common random numbers
+  };
+  const std::size_t planned = static_cast<std::size_t>(args.optimizer.seed_designs) +
+                              static_cast<std::size_t>(args.optimizer.starts * args.optimizer.max_evaluations);
+  double best_q = 0;
+  const OptimizationResult r = optimize_design(ctx.gripper.design, args.optimizer, evaluator, [&](const Trial& t) {
+    log << trial_json(t).dump() << "\n" << std::flush;
+    best_q = std::max(best_q, t.Q);
+    if (tty) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "\revaluation %d (at most %zu), %s, Q %.4f, best %.4f, %.0f s per evaluation   ",
+                   t.number + 1, planned, t.phase.c_str(), t.Q, best_q, s / (t.number + 1));
+    }
+  });
+  if (tty) std::fprintf(stderr, "\n");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  FingerDesign best = r.best.design;
+  best.name = "optimized";
+  {
+    std::ofstream yaml(dir / "best.yaml");
+    yaml << design_to_yaml(best);
+  }
+  const FingerPair pair = make_finger_pair(best, best.max_opening());
+  save_stl(pair.left_G(), dir / "best-left.stl", "GripperLab optimized finger, left, gripper frame, open");
+  save_stl(pair.right_G(), dir / "best-right.stl", "GripperLab optimized finger, right, gripper frame, open");
+  nlohmann::json summary = {{"object", ctx.object_name},
+                            {"scene", ctx.scene.name},
+                            {"task", ctx.task.name},
+                            {"params", args.params},
+                            {"weights", args.evaluation.weights},
+                            {"grasps_per_evaluation", es.grasps},
+                            {"seed", es.seed},
+                            {"threads", es.threads},
+                            {"evaluations", r.trials.size()},
+                            {"seconds", seconds},
+                            {"start", trial_json(r.best_seed)},
+                            {"best", trial_json(r.best)},
+                            {"improvement", r.best.Q - r.best_seed.Q}};
+  {
+    std::ofstream file(dir / "summary.json");
+    file << summary.dump(2) << "\n";
+  }
+  if (args.json) {
+    std::cout << summary.dump(2) << "\n";
+    return;
+  }
+  std::printf("%zu evaluations of %zu grasps in %.0f s on %d threads\n", r.trials.size(), es.grasps, seconds,
+              es.threads);
+  std::printf("start (%s):  Q %.4f\n", r.best_seed.phase.c_str(), r.best_seed.Q);
+  std::printf("best  (#%d):  Q %.4f\n", r.best.number, r.best.Q);
+  for (const auto& p : args.optimizer.parameters)
+    std::printf("  %-14s %g -> %g\n", p.info->name, user_value(r.best_seed.design, *p.info),
+                user_value(r.best.design, *p.info));
+  std::printf("%s", indices_summary(r.best.indices).c_str());
+  std::printf("wrote %s/{evaluations.jsonl, best.yaml, best-left.stl, best-right.stl, summary.json}\n",
+              dir.string().c_str());
+}
+
+}  // namespace
+
+void add_optimize_command(CLI::App& app) {
+  auto args = std::make_shared<OptimizeArgs>();
+  CLI::App* cmd = app.add_subcommand("optimize", "Optimise chosen design parameters for Q by Nelder-Mead (NLopt)");
+  add_context_options(*cmd, args->context);
+  add_evaluation_options(*cmd, args->evaluation, "S=1,R=1,C=1,W=1,A=1,V=1,zeta=1");
+  cmd->add_option("--params", args->params, "Parameters to optimise, within the paper's Table 1 ranges")
+      ->capture_default_str();
+  cmd->add_option("--bounds", args->bounds,
+                  "NAME=LOW:HIGH to search instead of the Table 1 range (user units: degrees for angles); repeatable");
+  cmd->add_option("--seed-designs", args->optimizer.seed_designs, "Random designs tried first (G)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--starts", args->optimizer.starts, "Nelder-Mead runs, from the best accepted seeds (k)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--max-evaluations", args->optimizer.max_evaluations, "Evaluations per Nelder-Mead run")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--xtol", args->optimizer.xtol, "Stop when the simplex moves less than this (normalised)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print the summary as JSON");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace glab
