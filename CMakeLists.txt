@@ -34,6 +34,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)  # Nelder-Mead for design optimisation
+find_package(CGAL REQUIRED)   # mesh booleans for the molded-finger baseline
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 

@@ -13,7 +13,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   g++ cmake make pkg-config
   libeigen3-dev libsimbody-dev libfcl-dev libassimp-dev libosmesa6-dev libembree-dev
-  libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libgtest-dev
+  libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libcgal-dev libgtest-dev
 )
 JOBS=$(nproc 2>/dev/null || echo 2)
 WERROR=OFF

@@ -14,7 +14,9 @@ add_library(geometry
   stable_pose.cpp
   scene.cpp
   signed_distance.cpp
+  mesh_boolean.cpp
+  molded_finger.cpp
   detail/polygon.cpp
   detail/arrangement.cpp)
 target_include_directories(geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp embree fcl Qhull::qhull_r gripperlab_warnings)
+target_link_libraries(geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp embree fcl Qhull::qhull_r CGAL::CGAL gripperlab_warnings)

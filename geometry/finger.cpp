@@ -293,13 +293,20 @@ TriangleMesh make_finger_mesh(const FingerDesign& d, const FingerMeshOptions& op
 }
 
 FingerPair make_finger_pair(const FingerDesign& design, double opening, const FingerMeshOptions& options) {
+  CustomFingers fingers;
+  fingers.right_F = make_finger_mesh(design, options);
+  fingers.left_L = transformed(fingers.right_F, Eigen::Affine3d(Eigen::Scaling(1.0, -1.0, 1.0)));
+  return make_finger_pair(design, opening, fingers);
+}
+
+FingerPair make_finger_pair(const FingerDesign& design, double opening, const CustomFingers& fingers) {
   if (!(opening >= design.min_opening() - 1e-12 && opening <= design.max_opening() + 1e-12))
     throw InputError("opening = " + num(opening) + " m is outside the jaw range [" + num(design.min_opening()) +
                      ", " + num(design.max_opening()) + "] m; rule: jawdist <= opening <= jawdist + stroke");
   FingerPair pair;
   pair.opening = opening;
-  pair.right_F = make_finger_mesh(design, options);
-  pair.left_L = transformed(pair.right_F, Eigen::Affine3d(Eigen::Scaling(1.0, -1.0, 1.0)));
+  pair.right_F = fingers.right_F;
+  pair.left_L = fingers.left_L;
   const double z_base = -(design.length - design.tcp_offset);
   Eigen::Matrix3d R_GR, R_GL;
   R_GR.col(0) << 0, 0, 1;  // x_F: along the approach

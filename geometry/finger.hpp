@@ -88,4 +88,12 @@ struct FingerPair {
 // Throws InputError if `opening` is outside [jawdist, jawdist + stroke].
 FingerPair make_finger_pair(const FingerDesign& design, double opening, const FingerMeshOptions& options = {});
 
+// Finger meshes that replace the design's parametric geometry (a molded finger, molded_finger.hpp), each in its own
+// frame as in FingerPair; the design still gives the length, the TCP offset, the jaw range and the force.
+struct CustomFingers {
+  std::string name;
+  TriangleMesh right_F, left_L;
+};
+FingerPair make_finger_pair(const FingerDesign& design, double opening, const CustomFingers& fingers);
+
 }  // namespace glab

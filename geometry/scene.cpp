@@ -8,6 +8,10 @@
 
 namespace glab {
 
+FingerPair Gripper::finger_pair(double opening) const {
+  return custom_fingers ? make_finger_pair(design, opening, *custom_fingers) : make_finger_pair(design, opening);
+}
+
 Eigen::Isometry3d Gripper::X_GBase() const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() << 0, 0, -(design.length - design.tcp_offset) - base.size.z() / 2;

@@ -55,6 +55,8 @@ struct Scene {
 struct Gripper {
   GripperBase base;
   FingerDesign design;
+  std::shared_ptr<const CustomFingers> custom_fingers;  // when set, these meshes replace the design's geometry
+  FingerPair finger_pair(double opening) const;
   // The base box's centre in G: behind the fingers' base along -z.
   Eigen::Isometry3d X_GBase() const;
 };

@@ -47,13 +47,24 @@ OptimizationResult optimize_design(const FingerDesign& base, const OptimizerSett
     t.phase = phase;
     t.x = x;
     t.design = design_at(base, s.parameters, x);
-    try {
-      validate(t.design);
-    } catch (const InputError& e) {
-      t.valid = false;
-      t.invalid_reason = e.what();
-    }
-    if (t.valid) {
+    // With common random numbers the same design gives the same result: Nelder-Mead's first call repeats its start.
+    for (const Trial& old : result.trials)
+      if (old.x == x) {
+        t.valid = old.valid;
+        t.invalid_reason = old.invalid_reason;
+        t.indices = old.indices;
+        t.Q = old.Q;
+        t.accepted = old.accepted;
+        t.repeat_of = old.number;
+        break;
+      }
+    if (t.repeat_of < 0) try {
+        validate(t.design);
+      } catch (const InputError& e) {
+        t.valid = false;
+        t.invalid_reason = e.what();
+      }
+    if (t.valid && t.repeat_of < 0) {
       t.indices = evaluate(t.design);
       t.Q = t.indices.Q;
       t.accepted = t.indices.S.value > 0 && t.indices.zeta > 0 && t.indices.V > 0;

@@ -5,7 +5,7 @@
 // evaluated; those with S, zeta and V all > 0 are accepted, and Nelder-Mead starts from the best `starts` of them
 // (from the base design when none is accepted). Each run stops when the simplex moves less than `xtol` in the
 // normalised box or after `max_evaluations`. Every evaluation is reported to `on_trial` as it finishes, so a
-// stopped run keeps what it did. An invalid design (finger.hpp's rules) scores 0 and is recorded with its reason.
+// stopped run keeps what it did; a design already evaluated is not simulated again. An invalid design (finger.hpp's rules) scores 0 and is recorded with its reason.
 // The objective should use common random numbers (one evaluation seed for all designs): see sim/evaluation.hpp.
 #pragma once
 
@@ -45,6 +45,7 @@ struct Trial {
   std::string invalid_reason;
   double Q = 0;
   bool accepted = false;  // for seeds: S, zeta, V > 0
+  int repeat_of = -1;     // the earlier trial of the same design, whose result this reuses (not re-simulated)
   Indices indices;
 };
 

@@ -25,7 +25,9 @@ Evaluation evaluate_design(const Scene& scene, const Gripper& gripper, const Tas
   const auto start = std::chrono::steady_clock::now();
   Evaluation e;
   e.design = gripper.design;
-  e.feasibility = evaluate_feasibility(gripper.design, make_finger_mesh(gripper.design), s.limits);
+  e.feasibility = evaluate_feasibility(
+      gripper.design, gripper.custom_fingers ? gripper.custom_fingers->right_F : make_finger_mesh(gripper.design),
+      s.limits);
 
   PlannerSettings ps;
   ps.target_count = s.grasps;

@@ -183,7 +183,7 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   shared->settings.object_object.friction = scene.friction.object_object;
   shared->interference_limit = interference_limit;
   const SimulationSettings& s = shared->settings;
-  shared->closed_pair = make_finger_pair(gripper.design, gripper.design.max_opening());
+  shared->closed_pair = gripper.finger_pair(gripper.design.max_opening());
   shared->base_mesh = transformed(make_box(gripper.base.size), Eigen::Affine3d(gripper.X_GBase().matrix()));  // in G
   shared->target = ContactGeometry::make(*scene.target.mesh, s.sample_spacing, s.field_cell);
   shared->target_on_table = ContactGeometry::make(*scene.target.mesh, 2 * s.sample_spacing, s.field_cell, false);
@@ -330,9 +330,10 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
 
   auto* contact = new ContactForces(matter, 3e-3);
   contact->set_table(xform(scene.table.X_WB), SimTK::Vec3(scene.table.size.x(), scene.table.size.y(), scene.table.size.z()) / 2);
-  const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table);
-  const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right);
-  const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left);
+  const int b_target =
+      contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table, 1 / scene.target.mass);
+  const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right, nullptr, 1 / set.finger_mass);
+  const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left, nullptr, 1 / set.finger_mass);
   const int b_base = contact->add_body(base.getMobilizedBodyIndex(), &sh.base);
   std::vector<int> gripper_fixed_pairs, object_finger_pairs(2);
   object_finger_pairs[0] = contact->add_pair(b_right, b_target, set.finger_object);
@@ -342,7 +343,8 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   contact->add_pair(b_base, b_target, set.finger_object);
   for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kTable, set.object_table));
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
-    const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i], &sh.neighbours_on_table[i]);
+    const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i],
+                                    &sh.neighbours_on_table[i], 1 / scene.neighbours[i].mass);
     support_pairs.push_back(contact->add_pair(b, ContactForces::kTable, set.object_table));
     for (int g : {b_right, b_left, b_base}) contact->add_pair(g, b, set.finger_object);
     contact->add_pair(b_target, b, set.object_object);
@@ -396,8 +398,15 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   std::string stop_reason;
   Outcome stop_outcome = Outcome::unstable;
   auto step = [&]() {
-    integ.stepTo(now().getTime() + set.step);
-    contact->commit(now());
+    // One step of `set.step`, in equal sub-steps when the contact is stiffer than that step can integrate stably
+    // (omega h <= 1, well inside explicit Euler's limit of 2): conforming contact such as a molded finger's.
+    const double omega_h = std::sqrt(contact->stiffness_rate()) * set.step;
+    const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h)), 1, 16);
+    const double t0 = now().getTime();
+    for (int k = 1; k <= substeps; ++k) {
+      integ.stepTo(k == substeps ? t0 + set.step : t0 + set.step * k / substeps);
+      contact->commit(now());
+    }
     const SimTK::Vector& q = now().getQ();
     for (int i = 0; i < q.size(); ++i)
       if (!std::isfinite(q[i])) {

@@ -30,16 +30,23 @@ struct DesignArgs {
 void add_design_options(CLI::App& cmd, DesignArgs& args);
 FingerDesign resolve_design(const DesignArgs& args);  // validated
 
-// --object, --unit, --task, --scene and the design options: a task context, shared by plan and simulate.
+// --object, --unit, --task, --scene, the design options, the nominal grasp and the molded baseline: a task context,
+// shared by every command that plans or simulates.
 struct ContextArgs {
   std::string object, unit = "m", task = "all", scene = "auto";
   DesignArgs design;
+  std::vector<double> grasp;  // nominal TCP in the object frame: x y z (m) roll pitch yaw (degrees)
+  bool molded = false;
+  double mould_opening = 0.002;  // m
 };
 struct LoadedContext {
   std::string object_name;
   Scene scene;
   Task task;
-  Gripper gripper;
+  Gripper gripper;  // with the molded fingers when asked
+  // The nominal grasp (TCP in the object frame): --grasp, or on the object's bounding-box centre, approaching along
+  // world +y and closing along world x.
+  Eigen::Isometry3d nominal_X_OG = Eigen::Isometry3d::Identity();
 };
 void add_context_options(CLI::App& cmd, ContextArgs& args);
 LoadedContext load_context(const ContextArgs& args);  // throws InputError

@@ -36,12 +36,14 @@ nlohmann::json trial_json(const Trial& t) {
   if (!t.valid) j["invalid_reason"] = t.invalid_reason;
   else j["indices"] = indices_to_json(t.indices);
   if (t.phase == "seed") j["accepted"] = t.accepted;
+  if (t.repeat_of >= 0) j["repeat_of"] = t.repeat_of;
   return j;
 }
 
 void run(OptimizeArgs args) {
   const LoadedContext ctx = load_context(args.context);
   EvaluationSettings es = evaluation_settings(args.evaluation);
+  es.robustness = es.weights.R > 0;  // the perturbed round only when R counts: it is a quarter of the cost
   args.optimizer.parameters = parse_parameter_list(args.params);
   for (const std::string& b : args.bounds) {
     const auto eq = b.find('='), colon = b.find(':');

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "geometry/errors.hpp"
+#include "geometry/molded_finger.hpp"
 #include "geometry/objects.hpp"
 #include "runner/commands/commands.hpp"
 #include "runner/context_io.hpp"
@@ -47,6 +48,13 @@ void add_context_options(CLI::App& cmd, ContextArgs& args) {
   cmd.add_option("--task", args.task, "all, top, side, or a task YAML file")->capture_default_str();
   cmd.add_option("--scene", args.scene, "auto, rotor, belt, table, or a scene YAML file")->capture_default_str();
   add_design_options(cmd, args.design);
+  cmd.add_option("--grasp", args.grasp, "Nominal grasp: TCP in the object frame, x y z (m) roll pitch yaw (degrees)")
+      ->expected(6);
+  cmd.add_flag("--molded", args.molded,
+               "Use the molded baseline: the design's plain fingers with the object moulded in at the nominal grasp");
+  cmd.add_option("--mould-opening", args.mould_opening, "Opening (m) at which the molded fingers are moulded")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 LoadedContext load_context(const ContextArgs& args) {
@@ -65,6 +73,33 @@ LoadedContext load_context(const ContextArgs& args) {
   c.task = load_task(args.task);
   c.gripper.base = c.scene.gripper_base;
   c.gripper.design = resolve_design(args.design);
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  if (args.grasp.empty()) {
+    Eigen::Matrix3d R_WG;
+    R_WG.col(0) = Eigen::Vector3d::UnitX();  // closing along world x
+    R_WG.col(2) = Eigen::Vector3d::UnitY();  // approaching along world +y
+    R_WG.col(1) = R_WG.col(2).cross(R_WG.col(0));
+    c.nominal_X_OG.linear() = c.scene.target.X_WO.linear().transpose() * R_WG;
+    c.nominal_X_OG.translation() = c.scene.target.mesh->bounding_box().center();
+  } else {
+    if (args.grasp.size() != 6) throw InputError("--grasp: expected 6 numbers: x y z (m) roll pitch yaw (degrees)");
+    c.nominal_X_OG.translation() << args.grasp[0], args.grasp[1], args.grasp[2];
+    c.nominal_X_OG.linear() = (Eigen::AngleAxisd(args.grasp[5] * kDeg, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(args.grasp[4] * kDeg, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(args.grasp[3] * kDeg, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+  }
+  if (args.molded) {
+    if (args.mould_opening < c.gripper.design.min_opening() || args.mould_opening > c.gripper.design.max_opening())
+      throw InputError("--mould-opening " + std::to_string(args.mould_opening) + " m is outside the jaw range [" +
+                       std::to_string(c.gripper.design.min_opening()) + ", " +
+                       std::to_string(c.gripper.design.max_opening()) + "] m");
+    c.gripper.custom_fingers = std::make_shared<const CustomFingers>(
+        molded_fingers(c.gripper.design, *c.scene.target.mesh, c.nominal_X_OG, args.mould_opening));
+    c.gripper.design.name = "molded";
+    std::fprintf(stderr, "warning: --molded: the molded fingers are exact, but their conforming contact is not yet "
+                         "simulated reliably (many runs end unstable); treat its indices as provisional\n");
+  }
   return c;
 }
 

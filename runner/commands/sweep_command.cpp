@@ -1,6 +1,6 @@
 // gripperlab sweep: a design's success space under offsets of one nominal grasp (paper Section 5.5, Table 2,
-// Figs. 19 and 22). The nominal grasp is a TCP pose in the object frame (default: on the object's bounding-box
-// centre, approaching along world +y, closing along world x). Offsets are applied in the grasp frame G: x (the
+// Figs. 19 and 22). The nominal grasp is the context's (--grasp; commands.hpp gives the default). Offsets are
+// applied in the grasp frame G: x (the
 // closing axis), y, z (the approach), and the rotations the paper names roll (about z) and yaw (about x), over
 // each axis's range and step; two axes make a grid. Each grasp is classified as the paper does:
 //   aligned     success with the object in the design's aligned pose: the pose model (sim/quality_indices.hpp)
@@ -32,7 +32,6 @@ struct SweepAxis {
 struct SweepArgs {
   ContextArgs context;
   int threads = 0;
-  std::vector<double> grasp;  // x y z (m) roll pitch yaw (deg): TCP in the object frame
   std::vector<std::string> axes;
   std::string out = "out/sweep.csv";
   bool json = false;
@@ -89,25 +88,7 @@ void run(const SweepArgs& args) {
   for (const auto& t : args.axes) axes.push_back(parse_axis(t));
   if (axes.size() == 2 && axes[0].name == axes[1].name) throw InputError("--offset: the two axes are the same");
 
-  // The nominal grasp in the object frame.
-  Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
-  if (args.grasp.empty()) {
-    const Eigen::Matrix3d R_WO = ctx.scene.target.X_WO.linear();
-    Eigen::Matrix3d R_WG;
-    R_WG.col(0) = Eigen::Vector3d::UnitX();  // closing along world x
-    R_WG.col(2) = Eigen::Vector3d::UnitY();  // approaching along world +y
-    R_WG.col(1) = R_WG.col(2).cross(R_WG.col(0));
-    X_OG.linear() = R_WO.transpose() * R_WG;
-    X_OG.translation() = ctx.scene.target.mesh->bounding_box().center();
-  } else {
-    if (args.grasp.size() != 6) throw InputError("--grasp: expected 6 numbers: x y z (m) roll pitch yaw (degrees)");
-    X_OG.translation() << args.grasp[0], args.grasp[1], args.grasp[2];
-    X_OG.linear() = (Eigen::AngleAxisd(args.grasp[5] * kDeg, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(args.grasp[4] * kDeg, Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(args.grasp[3] * kDeg, Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
-  }
-  const Eigen::Isometry3d X_WG0 = ctx.scene.target.X_WO * X_OG;
+  const Eigen::Isometry3d X_WG0 = ctx.scene.target.X_WO * ctx.nominal_X_OG;
 
   std::vector<std::vector<double>> grid;  // per grasp, the offset values (user units)
   for (double a : values_of(axes[0])) {
@@ -186,8 +167,6 @@ void add_sweep_command(CLI::App& app) {
   add_context_options(*cmd, args->context);
   cmd->add_option("--offset", args->axes, "AXIS:FROM:TO:STEP (axes x, y, z in m; roll, yaw in degrees); once or twice")
       ->required();
-  cmd->add_option("--grasp", args->grasp, "Nominal TCP in the object frame: x y z (m) roll pitch yaw (degrees)")
-      ->expected(6);
   cmd->add_option("--threads", args->threads, "Worker threads (0: one per core); results do not depend on it")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));

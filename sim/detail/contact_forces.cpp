@@ -99,8 +99,9 @@ ContactGeometry ContactGeometry::make(const TriangleMesh& mesh, double spacing, 
 }
 
 int ContactForces::add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry,
-                            const ContactGeometry* table_geometry) {
-  bodies_.push_back({mobod, &matter_.getMobilizedBody(mobod), geometry, table_geometry ? table_geometry : geometry});
+                            const ContactGeometry* table_geometry, double inverse_mass) {
+  bodies_.push_back({mobod, &matter_.getMobilizedBody(mobod), geometry, table_geometry ? table_geometry : geometry,
+                     inverse_mass});
   return static_cast<int>(bodies_.size()) - 1;
 }
 
@@ -243,6 +244,7 @@ void ContactForces::commit(const SimTK::State& state) {
 void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                              std::vector<ContactSample>* samples) const {
   load_poses(state, true);
+  body_stiffness_.assign(bodies_.size(), 0.0);
   for (std::size_t pi = 0; pi < pairs_.size(); ++pi) {
     const Pair& pair = pairs_[pi];
     const ContactMaterial& m = pair.material;
@@ -313,6 +315,9 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         const double v_n = SimTK::dot(v_rel, n_W);
         const double f_n =
             m.stiffness * w * depth * (1 + depth / m.stiffening) * std::max(0.0, 1 - m.dissipation * v_n);
+        const double k_n = m.stiffness * w * (1 + 2 * depth / m.stiffening);  // d f_n / d depth
+        body_stiffness_[static_cast<std::size_t>(s.from)] += k_n;
+        if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;
         // Bristle: stretch from the anchor (in B, carried with it), tangential part only.
         const SimTK::Vec3 q_W = s.stuck[i] ? X_WB * to_simtk(s.anchor[i]) : p_W;
         SimTK::Vec3 stretch = p_W - q_W;
@@ -341,6 +346,9 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       }
     }
   }
+  stiffness_rate_ = 0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    stiffness_rate_ = std::max(stiffness_rate_, body_stiffness_[b] * bodies_[b].inverse_mass);
 }
 
 void ContactForces::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,

@@ -42,8 +42,9 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   }
   // Bodies by their mobilized-body index; returns the handle used in pairs.
   // `table_geometry` (coarser points) is what touches the table; by default the body's own.
+  // `inverse_mass`: 1/kg along the body's free directions (0 for a prescribed or fixed body), for the stiffness rate.
   int add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry,
-               const ContactGeometry* table_geometry = nullptr);
+               const ContactGeometry* table_geometry = nullptr, double inverse_mass = 0);
   // A pair; body_b may be kTable. Returns the pair index.
   int add_pair(int body_a, int body_b, const ContactMaterial& material);
 
@@ -58,6 +59,10 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   int deepest_pair() const { return deepest_pair_; }
   bool pair_touching(int pair) const;                                   // at the last evaluation
   double pair_depth(int pair) const;                                    // deepest point, at the last evaluation
+  // The largest contact stiffness over mass (1/s^2) of any body at the last evaluation: an explicit step h is stable
+  // while sqrt of it times h stays well below 2. Conforming contact (a molded finger) can exceed that at the usual
+  // step; the simulator then sub-steps.
+  double stiffness_rate() const { return stiffness_rate_; }
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -69,6 +74,7 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     const SimTK::MobilizedBody* mob;
     const ContactGeometry* geometry;
     const ContactGeometry* table_geometry;
+    double inverse_mass;
   };
   struct Side {  // points of `from` tested against `into`
     int from, into;
@@ -111,6 +117,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   mutable std::vector<SimTK::Transform> X_W_;
   mutable std::vector<SimTK::SpatialVec> V_W_;
   mutable double max_depth_ = 0;
+  mutable double stiffness_rate_ = 0;
+  mutable std::vector<double> body_stiffness_;
   mutable int deepest_pair_ = -1;
 };
 

@@ -35,8 +35,11 @@ TEST(Optimizer, ClimbsToTheOptimumWithinBoundsAndRecordsEveryEvaluation) {
   const OptimizationResult r = optimize_design(
       FingerDesign{}, s, [&](const FingerDesign& d) { return bump(d, s.parameters, &calls); },
       [&](const Trial& t) { EXPECT_EQ(t.number, reported++); });
-  EXPECT_EQ(static_cast<int>(r.trials.size()), calls);  // every design here is valid
-  EXPECT_EQ(reported, calls);
+  int repeats = 0;
+  for (const Trial& t : r.trials) repeats += t.repeat_of >= 0;
+  EXPECT_GE(repeats, 1);  // Nelder-Mead re-asks for its start, which is not evaluated again
+  EXPECT_EQ(static_cast<int>(r.trials.size()), calls + repeats);  // every design here is valid
+  EXPECT_EQ(reported, calls + repeats);
   EXPECT_LE(calls, 5 + 2 * 80);
   for (const Trial& t : r.trials)
     for (double x : t.x) {

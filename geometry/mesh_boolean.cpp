@@ -1,0 +1,58 @@
+#include "geometry/mesh_boolean.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <map>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+Mesh to_cgal(const TriangleMesh& m, const char* which) {
+  Mesh out;
+  std::vector<Mesh::Vertex_index> v;
+  for (const auto& p : m.vertices) v.push_back(out.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z())));
+  for (const auto& f : m.faces)
+    if (out.add_face(v[f[0]], v[f[1]], v[f[2]]) == Mesh::null_face())
+      throw InputError(std::string("mesh difference: the ") + which + " mesh is not a manifold surface");
+  if (!CGAL::is_closed(out)) throw InputError(std::string("mesh difference: the ") + which + " mesh is not closed");
+  if (PMP::does_self_intersect(out))
+    throw InputError(std::string("mesh difference: the ") + which + " mesh intersects itself");
+  return out;
+}
+
+}  // namespace
+
+TriangleMesh mesh_difference(const TriangleMesh& a, const TriangleMesh& b) {
+  Mesh ma = to_cgal(a, "first"), mb = to_cgal(b, "second"), out;
+  if (!PMP::corefine_and_compute_difference(ma, mb, out))
+    throw InputError("mesh difference: the result is not a closed manifold (the meshes touch along an edge?)");
+  TriangleMesh r;
+  std::map<Mesh::Vertex_index, int> index;
+  for (auto v : out.vertices()) {
+    const auto& p = out.point(v);
+    index[v] = static_cast<int>(r.vertices.size());
+    r.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  for (auto f : out.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(out.halfedge(f), out)) {
+      GLAB_ASSERT(k < 3);
+      t[static_cast<std::size_t>(k++)] = index[v];
+    }
+    GLAB_ASSERT(k == 3);
+    r.faces.push_back(t);
+  }
+  return r;
+}
+
+}  // namespace glab
