@@ -366,6 +366,7 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   contact->reset(state);
 
   SimTK::SemiExplicitEulerIntegrator integ(system, set.step);
+  integ.setAllowInterpolation(false);  // sub-steps must be real steps, not interpolated states
   integ.initialize(state);
   auto now = [&]() -> const SimTK::State& { return integ.getState(); };
   // The object in the gripper frame, shifted by the fingers' common sideways offset: slip is measured against the
@@ -397,11 +398,16 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   // One step; false when the run became unstable or hit a fixed obstacle.
   std::string stop_reason;
   Outcome stop_outcome = Outcome::unstable;
+  double stiffness_rate = 0;
   auto step = [&]() {
-    // One step of `set.step`, in equal sub-steps when the contact is stiffer than that step can integrate stably
-    // (omega h <= 1, well inside explicit Euler's limit of 2): conforming contact such as a molded finger's.
-    const double omega_h = std::sqrt(contact->stiffness_rate()) * set.step;
-    const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h)), 1, 16);
+    // One step of `set.step`, in equal sub-steps when the contact is stiffer than that step can integrate well
+    // (omega h <= 1.6, inside the limit of 2 where semi-explicit Euler diverges): conforming
+    // contact such as a molded finger's.
+    // The rate is held (decaying over ~35 ms) after a stiff contact: one that chatters on and off would otherwise be
+    // re-entered at the full step at every impact, pumping energy in.
+    stiffness_rate = std::max(contact->stiffness_rate(), 0.99 * stiffness_rate);
+    const double omega_h = std::sqrt(stiffness_rate) * set.step;
+    const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h / 1.6)), 1, 16);
     const double t0 = now().getTime();
     for (int k = 1; k <= substeps; ++k) {
       integ.stepTo(k == substeps ? t0 + set.step : t0 + set.step * k / substeps);

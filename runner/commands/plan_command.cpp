@@ -97,8 +97,6 @@ LoadedContext load_context(const ContextArgs& args) {
     c.gripper.custom_fingers = std::make_shared<const CustomFingers>(
         molded_fingers(c.gripper.design, *c.scene.target.mesh, c.nominal_X_OG, args.mould_opening));
     c.gripper.design.name = "molded";
-    std::fprintf(stderr, "warning: --molded: the molded fingers are exact, but their conforming contact is not yet "
-                         "simulated reliably (many runs end unstable); treat its indices as provisional\n");
   }
   return c;
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/molded_finger.hpp"
 #include "geometry/objects.hpp"
 #include "sim/grasp_batch.hpp"
 #include "sim/reference_scene.hpp"
@@ -101,6 +102,23 @@ TEST(GraspSimulator, PressingAnObjectIntoTheTableIsCollision) {
   EXPECT_EQ(r.outcome, Outcome::collision) << outcome_name(r.outcome) << ": " << r.end_reason;
   EXPECT_NE(r.end_reason.find("pressed"), std::string::npos) << r.end_reason;
   EXPECT_EQ(r.close_start, 0.0);  // stopped during the approach
+}
+
+// Fingers moulded around the cylinder touch it over a whole half-cylinder each: a contact far stiffer than the
+// usual step integrates, which the simulator sub-steps. The grasp must hold, centred, without deep penetration.
+TEST(GraspSimulator, MoldedFingersHoldTheirObjectWithoutBlowingUp) {
+  Reference ref;
+  const Eigen::Isometry3d X_WG = Reference::side_grasp();
+  const Eigen::Isometry3d X_OG = ref.scene.target.X_WO.inverse() * X_WG;
+  ref.gripper.custom_fingers = std::make_shared<const CustomFingers>(
+      molded_fingers(ref.gripper.design, *ref.scene.target.mesh, X_OG, 0.01));
+  const GraspRecord r = ref.run(X_WG);
+  ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
+  EXPECT_LT(r.max_penetration, 0.5e-3);
+  // The cavities hold its axis through the TCP: no offset along the closing axis x or the approach z.
+  EXPECT_LT(std::abs(r.X_GO_after.translation().x()), 1e-3);
+  EXPECT_LT(std::abs(r.X_GO_after.translation().z()), 1e-3);
+  EXPECT_LT(r.hold_creep, 0.1e-3);
 }
 
 TEST(GraspSimulator, FingerDrivenIntoAFixedObstacleIsCollision) {
