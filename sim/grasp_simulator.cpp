@@ -223,7 +223,30 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   shared_ = shared;
 }
 
+namespace {
+// Simbody's exception texts run over several lines: one line of at most 300 characters for a record.
+std::string one_line(const char* text) {
+  std::string out;
+  for (const char* c = text; *c && out.size() < 300; ++c)
+    if (*c != '\n') out += *c;
+    else if (!out.empty() && out.back() != ' ') out += ' ';
+  return out;
+}
+}  // namespace
+
 GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
+  // A run that Simbody rejects anywhere (a state gone wild) is an unstable run, recorded, never a crash.
+  try {
+    return simulate_run(X_WG);
+  } catch (const std::exception& e) {
+    GraspRecord r;
+    r.outcome = Outcome::unstable;
+    r.end_reason = "the simulation failed: " + one_line(e.what());
+    return r;
+  }
+}
+
+GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   const auto wall_start = std::chrono::steady_clock::now();
   const Shared& sh = *shared_;
   const SimulationSettings& set = sh.settings;
@@ -385,14 +408,15 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
   const Eigen::Vector3d p_target0 = iso(target.getBodyTransform(now())).translation();
   const double z_target0 = p_target0.z();
 
+  double failed_at = -1;  // when the integrator threw: the state is then not to be read
   auto finish = [&](Outcome o, const std::string& why) {
     rec.outcome = o;
     rec.end_reason = why;
-    rec.sim_time = now().getTime();
+    rec.sim_time = failed_at >= 0 ? failed_at : now().getTime();
     rec.steps = static_cast<std::size_t>(integ.getNumStepsTaken());
     rec.max_penetration = contact->max_penetration();
     rec.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
-    rec.object_displacement = (iso(target.getBodyTransform(now())).translation() - p_target0).norm();
+    if (failed_at < 0) rec.object_displacement = (iso(target.getBodyTransform(now())).translation() - p_target0).norm();
     return rec;
   };
   // One step; false when the run became unstable or hit a fixed obstacle.
@@ -410,7 +434,14 @@ GraspRecord GraspSimulator::simulate(const Eigen::Isometry3d& X_WG) const {
     const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h / 1.6)), 1, 16);
     const double t0 = now().getTime();
     for (int k = 1; k <= substeps; ++k) {
-      integ.stepTo(k == substeps ? t0 + set.step : t0 + set.step * k / substeps);
+      try {
+        integ.stepTo(k == substeps ? t0 + set.step : t0 + set.step * k / substeps);
+      } catch (const std::exception& e) {  // Simbody rejects a state gone wild (e.g. an inertia off its rules)
+        stop_reason = "the integrator failed: " + one_line(e.what());
+        failed_at = t0;
+        stop_outcome = Outcome::unstable;
+        return false;
+      }
       contact->commit(now());
     }
     const SimTK::Vector& q = now().getQ();

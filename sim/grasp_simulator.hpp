@@ -80,6 +80,7 @@ class GraspSimulator {
   GraspRecord simulate(const Eigen::Isometry3d& X_WG) const;  // the grasp's TCP pose in the world
 
  private:
+  GraspRecord simulate_run(const Eigen::Isometry3d& X_WG) const;
   struct Shared;
   std::shared_ptr<const Shared> shared_;
 };
