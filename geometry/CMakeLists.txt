@@ -20,3 +20,6 @@ add_library(geometry
   detail/arrangement.cpp)
 target_include_directories(geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp embree fcl Qhull::qhull_r CGAL::CGAL gripperlab_warnings)
+# GCC 12 reports a false "may be used uninitialized" inside CGAL's own Epic_converter (inlined from its headers)
+# when building with the sanitizers; the warning is CGAL's, not ours, so it is silenced for this one file only.
+set_source_files_properties(mesh_boolean.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
