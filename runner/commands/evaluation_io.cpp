@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "geometry/errors.hpp"
 #include "runner/design_io.hpp"
 
 namespace glab {
@@ -42,6 +43,13 @@ void add_evaluation_options(CLI::App& cmd, EvaluationArgs& args, const std::stri
   cmd.add_option("--volume-limit", args.volume_limit_cm3, "Vmax of the volume index V, cm^3 per finger")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--desired-pose", args.desired_pose,
+                 "Align to this pose instead of the ones found by RANSAC: the object in the gripper frame, "
+                 "x y z (m) roll pitch yaw (degrees)")
+      ->expected(6);
+  cmd.add_option("--desired-axis", args.desired_axis,
+                 "With --desired-pose: an axis in the gripper frame the object may turn about (x y z)")
+      ->expected(3);
 }
 
 int resolve_threads(int requested) {
@@ -56,6 +64,24 @@ EvaluationSettings evaluation_settings(const EvaluationArgs& args) {
   s.weights = parse_weights(args.weights, Weights{0, 0, 0, 0, 0, 0, 0});
   s.limits.stress_limit = args.stress_limit;
   s.limits.max_volume = args.volume_limit_cm3 * 1e-6;
+  if (!args.desired_axis.empty() && args.desired_pose.empty())
+    throw InputError("--desired-axis needs --desired-pose");
+  if (!args.desired_pose.empty()) {
+    constexpr double kDeg = 3.14159265358979323846 / 180;
+    const auto& p = args.desired_pose;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() << p[0], p[1], p[2];
+    X.linear() = (Eigen::AngleAxisd(p[5] * kDeg, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(p[4] * kDeg, Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(p[3] * kDeg, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    s.alignment.desired_X_GO = X;
+    if (!args.desired_axis.empty()) {
+      const Eigen::Vector3d axis(args.desired_axis[0], args.desired_axis[1], args.desired_axis[2]);
+      if (!(axis.norm() > 0)) throw InputError("--desired-axis 0 0 0: the axis needs a direction");
+      s.alignment.desired_axis_G = axis.normalized();
+    }
+  }
   return s;
 }
 

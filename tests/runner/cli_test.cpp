@@ -157,6 +157,21 @@ TEST(Cli, EvaluateReportsEveryIndexWithItsIntervalAndTheSetSizes) {
   EXPECT_NE(bad.err.find("unknown index 'X'"), std::string::npos) << bad.err;
 }
 
+// A desired pose the grasps never reach (the object half a metre off) leaves A at 0 with that pose as the only model.
+TEST(Cli, EvaluateAlignsToAUserGivenDesiredPose) {
+  const CommandResult r = run_gripperlab(
+      "evaluate --object cylinder --task side -n 3 --json --desired-pose 0 0 0.5 0 0 0 --desired-axis 0 1 0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["indices"]["A"]["value"].get<double>(), 0.0);
+  ASSERT_EQ(j["indices"]["pose_models"].size(), 1u);
+  EXPECT_EQ(j["indices"]["pose_models"][0]["members"].get<int>(), 0);
+  EXPECT_TRUE(j["indices"]["pose_models"][0]["free_turn"].get<bool>());
+  const CommandResult bad = run_gripperlab("evaluate --object cylinder --desired-axis 0 1 0");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("--desired-axis needs --desired-pose"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, OptimizeWritesEveryEvaluationAndALoadableBestDesign) {
   const auto dir = test::temp_dir();
   const CommandResult r = run_gripperlab(
