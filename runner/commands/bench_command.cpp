@@ -1,9 +1,9 @@
 // gripperlab bench: the simulation benchmark (issue "speed"). One core, one line per scenario:
-//   reference      the reference grasp of ../shared/reference/physics-measurements.md: the fixed 1.517 s script,
-//                  grasp 0 nominal, the rest offset by up to +-3 mm in x, y and +-5 mm in z (as the peers do);
+//   reference      the reference grasp of sim/reference_scene.hpp: the fixed 1.517 s script, grasp 0 nominal,
+//                  the rest offset by up to +-3 mm in x, y and +-5 mm in z (as the peers do);
 //   rotorcap-side  planned side grasps of the rotorcap in the rotor scene with the default finger, GripperLab's own
 //                  protocol (kinematic approach to 3 mm before contact, early end of the close and the hold).
-// With --mujoco / --ode (the peer programs of ../shared/peers/mujoco-ode, built by tests/bench/run_simulation_bench.sh)
+// With --mujoco / --ode (the reference peer programs, built by tests/bench/run_simulation_bench.sh)
 // each peer runs the same reference batch right after ours, and the ratio of means is printed (the peers print
 // only a mean).
 #include <algorithm>
