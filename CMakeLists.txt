@@ -43,7 +43,8 @@ add_library(gripperlab_warnings INTERFACE)
 target_compile_options(gripperlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        $<$<BOOL:${GRIPPERLAB_WERROR}>:-Werror>)
 
-# Modules; dependencies flow one way: runner -> sim -> geometry, report -> geometry.
+# Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> geometry (report reads results,
+# never simulates).
 add_subdirectory(geometry)
 add_subdirectory(sim)
 add_subdirectory(report)

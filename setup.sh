@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # GripperLab set-up on Debian 12: installs the Debian packages it needs (a no-op when they are present), builds, and
 # runs a job. Run from the repository root.
-#   ./setup.sh quickstart   install, build (Release), run the main job; results in out/quickstart/
-#   ./setup.sh test         install, build, run the whole test suite in Release and again under ASan + UBSan
+#   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
+#   ./setup.sh test         install (plus slurm-wlm and munge for the cluster test), build, run the whole test suite
+#                           in Release and again under ASan + UBSan
 #   ./setup.sh install      the packages only
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -13,8 +14,10 @@ cd "$(dirname "$0")"
 PACKAGES=(
   g++ cmake make pkg-config
   libeigen3-dev libsimbody-dev libfcl-dev libassimp-dev libosmesa6-dev libembree-dev
-  libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libcgal-dev libgtest-dev
+  libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libcgal-dev libsqlite3-dev
+  libgtest-dev
 )
+TEST_PACKAGES=(slurm-wlm munge)  # the one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh
 JOBS=$(nproc 2>/dev/null || echo 2)
 WERROR=OFF
 [[ "${CI:-}" == "true" ]] && WERROR=ON
@@ -49,16 +52,14 @@ case "${1:-}" in
   quickstart)
     install_packages
     build build Release
-    mkdir -p out/quickstart
-    build/runner/gripperlab finger --export out/quickstart/standard | tee out/quickstart/finger.txt
-    build/runner/gripperlab finger --json >out/quickstart/finger.json
-    echo "setup: quickstart done: out/quickstart/finger.txt, finger.json, standard-left.stl, standard-right.stl" ;;
+    build/runner/gripperlab run experiments/quickstart.yaml --out out/quickstart
+    echo "setup: quickstart done: open out/quickstart/report.html (results in out/quickstart/results.sqlite)" ;;
   bench)
     install_packages libmujoco-dev libode-dev
     build build Release
     tests/bench/run_simulation_bench.sh build "${2:-100}" ;;
   test)
-    install_packages
+    install_packages "${TEST_PACKAGES[@]}"
     build build Release
     ctest --test-dir build --output-on-failure -j "$JOBS"
     build build-sanitize Sanitize

@@ -1,10 +1,15 @@
-# runner: the command line, configuration files and (later issues) experiment batches. It drives sim; the executable
+# runner: the command line, configuration files and experiment batches (writing their results through report's
+# results database). It drives sim; the executable
 # `gripperlab` is its thin main().
 add_library(runner
   cli.cpp
   design_io.cpp
   context_io.cpp
+  yaml_map.cpp
   optimizer.cpp
+  experiment.cpp
+  batch.cpp
+  sweep.cpp
   commands/plan_command.cpp
   commands/simulate_command.cpp
   commands/bench_command.cpp
@@ -13,10 +18,11 @@ add_library(runner
   commands/optimize_command.cpp
   commands/slice_command.cpp
   commands/sweep_command.cpp
+  commands/run_command.cpp
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
 target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(runner PUBLIC geometry sim nlohmann_json::nlohmann_json
+target_link_libraries(runner PUBLIC geometry sim report nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp CLI11::CLI11 NLopt::nlopt gripperlab_warnings)
 
 add_executable(gripperlab main.cpp)

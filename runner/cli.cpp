@@ -39,6 +39,8 @@ int run_cli(int argc, char** argv) {
   add_slice_command(app);
   add_sweep_command(app);
   add_bench_command(app);
+  int exit_code = 0;
+  add_run_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,7 +49,7 @@ int run_cli(int argc, char** argv) {
     std::cerr << "gripperlab: error: " << e.what() << "\n";
     return 2;
   }
-  return 0;
+  return exit_code;
 }
 
 }  // namespace glab

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
+#include "runner/design_io.hpp"
 #include "sim/random.hpp"
 
 namespace glab {
@@ -23,6 +24,19 @@ std::vector<OptimizedParameter> parse_parameter_list(const std::string& names) {
   }
   if (out.empty()) throw InputError("--params: name at least one parameter, e.g. cut_depth,cut_angle,cut_tilt");
   return out;
+}
+
+void set_bounds(std::vector<OptimizedParameter>& parameters, const std::string& name, double low, double high,
+                const std::string& where) {
+  auto it = std::find_if(parameters.begin(), parameters.end(),
+                         [&](const OptimizedParameter& p) { return name == p.info->name; });
+  if (it == parameters.end()) throw InputError(where + ": '" + name + "' is not among the optimised parameters");
+  if (!(low < high)) throw InputError(where + ": the bounds of '" + name + "' need LOW < HIGH");
+  FingerDesign probe;
+  set_user_value(probe, *it->info, low);
+  it->low = probe.*(it->info->field);
+  set_user_value(probe, *it->info, high);
+  it->high = probe.*(it->info->field);
 }
 
 FingerDesign design_at(const FingerDesign& base, const std::vector<OptimizedParameter>& parameters,

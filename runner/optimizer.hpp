@@ -26,6 +26,11 @@ struct OptimizedParameter {
 // "cut_depth,cut_angle,cut_tilt" with the Table 1 bounds. Throws InputError for an unknown or repeated name.
 std::vector<OptimizedParameter> parse_parameter_list(const std::string& names);
 
+// Searches `name` between low and high, given in user units (degrees for angles). Throws InputError, its message
+// starting with `where`, when `name` is not among the parameters.
+void set_bounds(std::vector<OptimizedParameter>& parameters, const std::string& name, double low, double high,
+                const std::string& where);
+
 struct OptimizerSettings {
   std::vector<OptimizedParameter> parameters;
   int seed_designs = 10;       // G

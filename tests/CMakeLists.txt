@@ -9,7 +9,8 @@ function(gripperlab_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main gripperlab_warnings ${GRIPPERLAB_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE GRIPPERLAB_SHARED_DIR="${GRIPPERLAB_SHARED_DIR}"
-                             GRIPPERLAB_EXE="$<TARGET_FILE:gripperlab>")
+                             GRIPPERLAB_EXE="$<TARGET_FILE:gripperlab>"
+                             GRIPPERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -41,14 +42,28 @@ gripperlab_test(sim_tests
   sim/quality_indices_test.cpp
   sim/evaluation_test.cpp)
 
+set(GRIPPERLAB_TEST_LIBS report)
+gripperlab_test(report_tests
+  report/results_db_test.cpp)
+
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
   runner/design_io_test.cpp
   runner/context_io_test.cpp
   runner/optimizer_test.cpp
+  runner/experiment_test.cpp
+  runner/batch_test.cpp
   runner/cli_test.cpp)
 add_dependencies(runner_tests gripperlab)
 
 # Benchmarks: programs that print their figures (never timed tests). Built with the tests, run by hand.
 add_executable(planning_bench bench/planning_bench.cpp)
 target_link_libraries(planning_bench PRIVATE sim gripperlab_warnings)
+
+# Integration test on a real one-machine Slurm cluster (tests/slurm/slurm_cluster_test.sh): shards as a job array,
+# the dependent merge, and the merged database against a single-process run. Skipped (exit 77) without root or
+# without the slurm-wlm and munge packages.
+add_test(NAME Slurm.ArrayOfShardsThenMergeEqualsOneRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:gripperlab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.ArrayOfShardsThenMergeEqualsOneRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RUN_SERIAL TRUE)

@@ -8,6 +8,7 @@
 
 #include "geometry/errors.hpp"
 #include "runner/design_io.hpp"
+#include "runner/yaml_map.hpp"
 
 namespace glab {
 namespace {
@@ -67,14 +68,7 @@ EvaluationSettings evaluation_settings(const EvaluationArgs& args) {
   if (!args.desired_axis.empty() && args.desired_pose.empty())
     throw InputError("--desired-axis needs --desired-pose");
   if (!args.desired_pose.empty()) {
-    constexpr double kDeg = 3.14159265358979323846 / 180;
-    const auto& p = args.desired_pose;
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() << p[0], p[1], p[2];
-    X.linear() = (Eigen::AngleAxisd(p[5] * kDeg, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(p[4] * kDeg, Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(p[3] * kDeg, Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+    const Eigen::Isometry3d X = pose_from_xyz_rpy_degrees(args.desired_pose);
     s.alignment.desired_X_GO = X;
     if (!args.desired_axis.empty()) {
       const Eigen::Vector3d axis(args.desired_axis[0], args.desired_axis[1], args.desired_axis[2]);
@@ -185,6 +179,80 @@ nlohmann::json evaluation_to_json(const Evaluation& e, bool records) {
     }
   }
   return j;
+}
+
+namespace {
+
+Eigen::Isometry3d pose_from_json(const nlohmann::json& j) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const auto& p = j.at("position");
+  const auto& q = j.at("quaternion_wxyz");
+  X.translation() << p[0].get<double>(), p[1].get<double>(), p[2].get<double>();
+  X.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+Interval interval_from_json(const nlohmann::json& j) {
+  return {j.at("value").get<double>(), j.at("low").get<double>(), j.at("high").get<double>(),
+          j.at("n").get<std::size_t>()};
+}
+
+OutcomeCounts counts_from_json(const nlohmann::json& j) {
+  OutcomeCounts c;
+  c.success = j.at("success");
+  c.missed = j.at("missed");
+  c.dropped = j.at("dropped");
+  c.slipped = j.at("slipped");
+  c.collision = j.at("collision");
+  c.interference = j.at("interference");
+  c.unstable = j.at("unstable");
+  return c;
+}
+
+}  // namespace
+
+GraspRecord record_from_json(const nlohmann::json& j) {
+  GraspRecord r;
+  const std::string outcome = j.at("outcome");
+  bool known = false;
+  for (Outcome o : {Outcome::success, Outcome::missed, Outcome::dropped, Outcome::slipped, Outcome::collision,
+                    Outcome::interference, Outcome::unstable})
+    if (outcome == outcome_name(o)) {
+      r.outcome = o;
+      known = true;
+    }
+  if (!known) throw InputError("grasp record: unknown outcome '" + outcome + "'");
+  r.end_reason = j.value("end_reason", "");
+  r.X_GO_before = pose_from_json(j.at("X_GO_before"));
+  r.X_GO_after = pose_from_json(j.at("X_GO_after"));
+  r.interference = j.at("interference");
+  r.slip = j.at("slip_m");
+  r.hold_creep = j.at("hold_creep_m");
+  r.lift_gain = j.at("lift_gain_m");
+  r.wrench.epsilon = j.at("wrench_epsilon");
+  r.wrench.volume = j.at("wrench_volume");
+  r.sim_time = j.at("sim_time_s");
+  r.steps = j.at("steps");
+  r.max_penetration = j.at("max_penetration_m");
+  return r;
+}
+
+Indices indices_from_json(const nlohmann::json& j) {
+  Indices x;
+  x.S = interval_from_json(j.at("S"));
+  x.R = interval_from_json(j.at("R"));
+  x.C = interval_from_json(j.at("C"));
+  x.W = interval_from_json(j.at("W"));
+  x.A = interval_from_json(j.at("A"));
+  x.V = j.at("V");
+  x.zeta = j.at("zeta");
+  x.Q = j.at("Q");
+  x.outcomes = counts_from_json(j.at("outcomes"));
+  x.perturbed_outcomes = counts_from_json(j.at("perturbed_outcomes"));
+  x.filtered_samples = j.at("filtered_samples");
+  return x;
 }
 
 std::string indices_summary(const Indices& x) {

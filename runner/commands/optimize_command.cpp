@@ -50,20 +50,12 @@ void run(OptimizeArgs args) {
     if (eq == std::string::npos || colon == std::string::npos || colon < eq)
       throw InputError("--bounds '" + b + "': expected NAME=LOW:HIGH, e.g. cut_angle=0:180");
     const std::string name = b.substr(0, eq);
-    auto it = std::find_if(args.optimizer.parameters.begin(), args.optimizer.parameters.end(),
-                           [&](const OptimizedParameter& p) { return name == p.info->name; });
-    if (it == args.optimizer.parameters.end())
-      throw InputError("--bounds '" + b + "': '" + name + "' is not among --params " + args.params);
     char *end1 = nullptr, *end2 = nullptr;
     const std::string lo_text = b.substr(eq + 1, colon - eq - 1), hi_text = b.substr(colon + 1);
     const double lo = std::strtod(lo_text.c_str(), &end1), hi = std::strtod(hi_text.c_str(), &end2);
     if (lo_text.empty() || hi_text.empty() || *end1 || *end2 || !(lo < hi))
       throw InputError("--bounds '" + b + "': LOW and HIGH must be numbers with LOW < HIGH");
-    FingerDesign probe;
-    set_user_value(probe, *it->info, lo);
-    it->low = probe.*(it->info->field);
-    set_user_value(probe, *it->info, hi);
-    it->high = probe.*(it->info->field);
+    set_bounds(args.optimizer.parameters, name, lo, hi, "--bounds '" + b + "'");
   }
   args.optimizer.seed = args.evaluation.seed;
   const std::filesystem::path dir(args.out);

@@ -7,11 +7,13 @@
 #include <thread>
 
 #include "geometry/errors.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/molded_finger.hpp"
 #include "geometry/objects.hpp"
 #include "runner/commands/commands.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
+#include "runner/yaml_map.hpp"
 #include "sim/grasp_planner.hpp"
 
 namespace glab {
@@ -64,6 +66,9 @@ LoadedContext load_context(const ContextArgs& args) {
   print_mesh_warnings(obj.name, obj.report);
   if (!obj.report.closed)
     throw InputError(obj.name + ": the mesh is not closed after repair; rule: planning needs a closed surface");
+  if (const double v = signed_volume(obj.mesh); !(v > 1e-12))
+    throw InputError(obj.name + ": the mesh encloses " + std::to_string(v * 1e6) +
+                     " cm^3; rule: the object must be a solid with positive volume (faces facing out)");
   SceneObject target;
   target.name = obj.name;
   target.mesh = std::make_shared<const TriangleMesh>(obj.mesh);
@@ -73,7 +78,6 @@ LoadedContext load_context(const ContextArgs& args) {
   c.task = load_task(args.task);
   c.gripper.base = c.scene.gripper_base;
   c.gripper.design = resolve_design(args.design);
-  constexpr double kDeg = 3.14159265358979323846 / 180;
   if (args.grasp.empty()) {
     Eigen::Matrix3d R_WG;
     R_WG.col(0) = Eigen::Vector3d::UnitX();  // closing along world x
@@ -83,11 +87,7 @@ LoadedContext load_context(const ContextArgs& args) {
     c.nominal_X_OG.translation() = c.scene.target.mesh->bounding_box().center();
   } else {
     if (args.grasp.size() != 6) throw InputError("--grasp: expected 6 numbers: x y z (m) roll pitch yaw (degrees)");
-    c.nominal_X_OG.translation() << args.grasp[0], args.grasp[1], args.grasp[2];
-    c.nominal_X_OG.linear() = (Eigen::AngleAxisd(args.grasp[5] * kDeg, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(args.grasp[4] * kDeg, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(args.grasp[3] * kDeg, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
+    c.nominal_X_OG = pose_from_xyz_rpy_degrees(args.grasp);
   }
   if (args.molded) {
     if (args.mould_opening < c.gripper.design.min_opening() || args.mould_opening > c.gripper.design.max_opening())

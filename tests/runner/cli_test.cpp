@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -196,7 +197,7 @@ TEST(Cli, OptimizeWritesEveryEvaluationAndALoadableBestDesign) {
   EXPECT_TRUE(std::filesystem::exists(dir / "best-left.stl"));
   const CommandResult bad = run_gripperlab("optimize --object cylinder --params cut_depth --bounds cut_angle=0:90");
   EXPECT_NE(bad.status, 0);
-  EXPECT_NE(bad.err.find("not among --params"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("not among the optimised parameters"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, SliceWritesOneRowPerPoint) {
@@ -226,6 +227,59 @@ TEST(Cli, SweepClassifiesEveryOffsetGrasp) {
   const CommandResult bad = run_gripperlab("sweep --object cylinder --offset q:0:1:0.1");
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("unknown axis 'q'"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, RunWritesTheDatabaseAndReportAndExportsThem) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "e.yaml") << "name: tiny\ngrasps: 3\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                                   "tasks: {side: {task: side}}\ndesigns: {flat: {}, cut: {set: {cut_depth: 0.01}}}\n"
+                                   "studies: [{kind: evaluate}]\n";
+  const std::string exp = (dir / "e.yaml").string(), out = (dir / "out").string();
+  const CommandResult dry = run_gripperlab("run " + exp + " --out " + out + " --dry-run");
+  ASSERT_EQ(dry.status, 0) << dry.err;
+  EXPECT_NE(dry.out.find("evaluate/cyl/side/cut"), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("2 cells (of 2; shard 0/1), 2 evaluations, 6 grasps"), std::string::npos) << dry.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/results.sqlite"));  // a dry run writes nothing
+  const CommandResult r = run_gripperlab("run " + exp + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 run, 0 already in the database, 0 failed; 2 evaluations simulated"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/results.sqlite"));
+  std::ifstream report(dir / "out/report.html");
+  const std::string html(std::istreambuf_iterator<char>(report), {});
+  EXPECT_NE(html.find("evaluate / cyl / side / cut"), std::string::npos);
+  // Not a terminal: one plain line per cell on stderr, no carriage returns.
+  EXPECT_NE(r.err.find("[2/2] evaluate/cyl/side/cut: Q "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  const CommandResult again = run_gripperlab("run " + exp + " --out " + out + " --no-report");
+  EXPECT_NE(again.out.find("0 run, 2 already in the database"), std::string::npos) << again.out;
+  const CommandResult csv = run_gripperlab("export " + out + " --csv " + (dir / "csv").string());
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  std::ifstream grasps(dir / "csv/grasps.csv");
+  std::size_t lines = 0;
+  for (std::string l; std::getline(grasps, l);) ++lines;
+  EXPECT_GE(lines, 1u + 6u);  // a header, 6 targets and their perturbed re-runs
+}
+
+TEST(Cli, RunBadInputIsOneLineNamingTheFile) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "e.yaml") << "name: tiny\nobjects: {cyl: {object: cylinder}}\ntasks: {side: {}}\n"
+                                   "designs: {flat: {}}\nstudies: [{kind: evaluate, grasps: -3}]\n";
+  const CommandResult r = run_gripperlab("run " + (dir / "e.yaml").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("e.yaml:5: key 'grasps' = -3 is out of range"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const CommandResult missing = run_gripperlab("run " + (dir / "nope.yaml").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("nope.yaml: cannot open the experiment file"), std::string::npos) << missing.err;
+  std::ofstream(dir / "ok.yaml") << "name: tiny\nobjects: {cyl: {object: cylinder}}\ntasks: {side: {}}\n"
+                                    "designs: {flat: {}}\nstudies: [{kind: evaluate}]\n";
+  const CommandResult shard = run_gripperlab("run " + (dir / "ok.yaml").string() + " --shard 2/2 --dry-run");
+  EXPECT_EQ(shard.status, 2);
+  EXPECT_NE(shard.err.find("--shard '2/2': rule: I/N with 0 <= I < N"), std::string::npos) << shard.err;
+  const CommandResult not_db = run_gripperlab("export " + (dir / "e.yaml").string() + " --digest");
+  EXPECT_EQ(not_db.status, 2);
+  EXPECT_NE(not_db.err.find("e.yaml: "), std::string::npos) << not_db.err;
 }
 
 TEST(Cli, InvalidDesignWithJsonSaysValidFalse) {

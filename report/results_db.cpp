@@ -1,0 +1,428 @@
+#include "report/results_db.hpp"
+
+#include <sqlite3.h>
+
+#include <charconv>
+#include <fstream>
+#include <map>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+namespace {
+
+constexpr int kApplicationId = 0x474c4142;  // "GLAB"
+constexpr int kSchemaVersion = 1;
+
+const char* const kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS experiments(name TEXT PRIMARY KEY, text TEXT NOT NULL, cells TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS designs(key TEXT PRIMARY KEY, parameters TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS evaluations(key TEXT PRIMARY KEY, kind TEXT NOT NULL, design TEXT NOT NULL,
+  indices TEXT NOT NULL, summary TEXT NOT NULL, seconds REAL NOT NULL);
+CREATE TABLE IF NOT EXISTS grasps(evaluation TEXT NOT NULL, round INTEGER NOT NULL, position INTEGER NOT NULL,
+  outcome TEXT NOT NULL, record TEXT NOT NULL, wall_ms REAL NOT NULL, PRIMARY KEY(evaluation, round, position));
+CREATE TABLE IF NOT EXISTS cells(key TEXT PRIMARY KEY, experiment TEXT NOT NULL, ordinal INTEGER NOT NULL,
+  kind TEXT NOT NULL, study TEXT NOT NULL, object TEXT NOT NULL, task TEXT NOT NULL, design TEXT NOT NULL,
+  definition TEXT NOT NULL, result TEXT NOT NULL, seconds REAL NOT NULL);
+CREATE TABLE IF NOT EXISTS cell_evaluations(cell TEXT NOT NULL, position INTEGER NOT NULL, evaluation TEXT NOT NULL,
+  label TEXT NOT NULL, PRIMARY KEY(cell, position));
+CREATE TABLE IF NOT EXISTS runs(id INTEGER PRIMARY KEY AUTOINCREMENT, info TEXT NOT NULL);
+)sql";
+
+// One prepared statement; columns and parameters are 0-based and 1-based as in SQLite.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
+      throw InputError(std::string("results database: ") + sqlite3_errmsg(db) + " in: " + sql);
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    sqlite3_bind_double(s_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(s_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
+  bool step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw InputError(std::string("results database: ") + sqlite3_errmsg(db_));
+  }
+  void run() {
+    step();
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  std::string text(int c) const {
+    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(s_, c));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c))) : std::string();
+  }
+  double real(int c) const { return sqlite3_column_double(s_, c); }
+  std::int64_t integer(int c) const { return sqlite3_column_int64(s_, c); }
+  nlohmann::json json(int c) const { return nlohmann::json::parse(text(c)); }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+// BEGIN IMMEDIATE ... COMMIT, rolled back when the scope is left by an exception.
+class Transaction {
+ public:
+  explicit Transaction(sqlite3* db) : db_(db) { exec("BEGIN IMMEDIATE"); }
+  ~Transaction() {
+    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  void commit() {
+    exec("COMMIT");
+    done_ = true;
+  }
+
+ private:
+  void exec(const char* sql) {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string msg = err ? err : "unknown error";
+      sqlite3_free(err);
+      throw InputError(std::string("results database: ") + sql + ": " + msg);
+    }
+  }
+  sqlite3* db_;
+  bool done_ = false;
+};
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// The shortest text that reads back as the same double.
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string content_hash(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(file) {
+  if (read_only && !std::filesystem::exists(file))
+    throw InputError(file.string() + ": no such results database");
+  const int flags = read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw InputError(file.string() + ": cannot open the results database (" + msg + ")");
+  }
+  sqlite3_busy_timeout(db_, 60000);  // a reader and a writer wait for each other's transactions
+  try {
+    auto scalar = [&](const char* sql) {
+      Statement q(db_, sql);
+      q.step();
+      return q.integer(0);
+    };
+    const std::int64_t app = scalar("PRAGMA application_id");
+    const bool empty = scalar("SELECT count(*) FROM sqlite_master") == 0;
+    if (!empty && app != kApplicationId)
+      throw InputError(file.string() + ": not a GripperLab results database (application_id " + std::to_string(app) +
+                       ")");
+    if (!read_only) {
+      exec("PRAGMA journal_mode=WAL");
+      exec("PRAGMA synchronous=NORMAL");  // WAL + NORMAL: a killed process loses no committed transaction
+      exec(kSchema);
+      exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
+      exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+    } else if (empty) {
+      throw InputError(file.string() + ": the results database is empty");
+    }
+    const std::int64_t version = scalar("PRAGMA user_version");
+    if (version != kSchemaVersion)
+      throw InputError(file.string() + ": results database schema " + std::to_string(version) +
+                       "; rule: this gripperlab reads schema " + std::to_string(kSchemaVersion));
+  } catch (const InputError& e) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    const std::string what = e.what();
+    if (what.rfind(file.string(), 0) == 0) throw;
+    throw InputError(file.string() + ": " + what);
+  }
+}
+
+ResultsDb::~ResultsDb() { sqlite3_close(db_); }
+
+void ResultsDb::exec(const char* sql) const {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    throw InputError(path_.string() + ": " + msg);
+  }
+}
+
+void ResultsDb::put_experiment(const std::string& name, const std::string& text,
+                               const std::vector<std::string>& cell_keys) {
+  Statement s(db_, "INSERT OR REPLACE INTO experiments(name, text, cells) VALUES(?, ?, ?)");
+  s.bind(1, name).bind(2, text).bind(3, nlohmann::json(cell_keys).dump()).run();
+}
+
+std::vector<std::string> ResultsDb::experiment_cells(const std::string& name) const {
+  Statement s(db_, "SELECT cells FROM experiments WHERE name = ?");
+  s.bind(1, name);
+  if (!s.step()) return {};
+  return s.json(0).get<std::vector<std::string>>();
+}
+
+std::vector<std::string> ResultsDb::experiments() const {
+  Statement s(db_, "SELECT name FROM experiments ORDER BY name");
+  std::vector<std::string> v;
+  while (s.step()) v.push_back(s.text(0));
+  return v;
+}
+
+std::string ResultsDb::experiment_text(const std::string& name) const {
+  Statement s(db_, "SELECT text FROM experiments WHERE name = ?");
+  s.bind(1, name);
+  return s.step() ? s.text(0) : std::string();
+}
+
+std::optional<StoredEvaluation> ResultsDb::evaluation(const std::string& key) const {
+  Statement s(db_,
+              "SELECT e.kind, e.design, d.parameters, e.indices, e.summary, e.seconds FROM evaluations e "
+              "LEFT JOIN designs d ON d.key = e.design WHERE e.key = ?");
+  s.bind(1, key);
+  if (!s.step()) return std::nullopt;
+  StoredEvaluation e;
+  e.key = key;
+  e.kind = s.text(0);
+  e.design_key = s.text(1);
+  e.design = s.text(2).empty() ? nlohmann::json() : s.json(2);
+  e.indices = s.json(3);
+  e.summary = s.json(4);
+  e.seconds = s.real(5);
+  return e;
+}
+
+void ResultsDb::put_evaluation(const StoredEvaluation& e, const std::vector<StoredGrasp>& grasps) {
+  Transaction t(db_);
+  if (!e.design_key.empty())
+    Statement(db_, "INSERT OR IGNORE INTO designs(key, parameters) VALUES(?, ?)")
+        .bind(1, e.design_key)
+        .bind(2, e.design.dump())
+        .run();
+  Statement(db_, "INSERT OR IGNORE INTO evaluations(key, kind, design, indices, summary, seconds) "
+                 "VALUES(?, ?, ?, ?, ?, ?)")
+      .bind(1, e.key)
+      .bind(2, e.kind)
+      .bind(3, e.design_key)
+      .bind(4, e.indices.dump())
+      .bind(5, e.summary.dump())
+      .bind(6, e.seconds)
+      .run();
+  Statement g(db_, "INSERT OR IGNORE INTO grasps(evaluation, round, position, outcome, record, wall_ms) "
+                   "VALUES(?, ?, ?, ?, ?, ?)");
+  for (const StoredGrasp& x : grasps)
+    g.bind(1, e.key).bind(2, x.round).bind(3, x.position).bind(4, x.outcome).bind(5, x.record.dump()).bind(6, x.wall_ms).run();
+  t.commit();
+}
+
+std::vector<StoredGrasp> ResultsDb::grasps(const std::string& evaluation_key) const {
+  Statement s(db_, "SELECT round, position, outcome, record, wall_ms FROM grasps WHERE evaluation = ? "
+                   "ORDER BY round, position");
+  s.bind(1, evaluation_key);
+  std::vector<StoredGrasp> v;
+  while (s.step())
+    v.push_back({static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1)), s.text(2), s.json(3), s.real(4)});
+  return v;
+}
+
+std::optional<StoredCell> ResultsDb::cell(const std::string& key) const {
+  Statement s(db_, "SELECT experiment, ordinal, kind, study, object, task, design, definition, result, seconds "
+                   "FROM cells WHERE key = ?");
+  s.bind(1, key);
+  if (!s.step()) return std::nullopt;
+  StoredCell c;
+  c.key = key;
+  c.experiment = s.text(0);
+  c.ordinal = static_cast<int>(s.integer(1));
+  c.kind = s.text(2);
+  c.study = s.text(3);
+  c.object = s.text(4);
+  c.task = s.text(5);
+  c.design = s.text(6);
+  c.definition = s.json(7);
+  c.result = s.json(8);
+  c.seconds = s.real(9);
+  return c;
+}
+
+void ResultsDb::put_cell(const StoredCell& c, const std::vector<CellEvaluation>& evaluations) {
+  Transaction t(db_);
+  Statement(db_, "INSERT OR IGNORE INTO cells(key, experiment, ordinal, kind, study, object, task, design, definition, "
+                 "result, seconds) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+      .bind(1, c.key)
+      .bind(2, c.experiment)
+      .bind(3, c.ordinal)
+      .bind(4, c.kind)
+      .bind(5, c.study)
+      .bind(6, c.object)
+      .bind(7, c.task)
+      .bind(8, c.design)
+      .bind(9, c.definition.dump())
+      .bind(10, c.result.dump())
+      .bind(11, c.seconds)
+      .run();
+  Statement s(db_, "INSERT OR IGNORE INTO cell_evaluations(cell, position, evaluation, label) VALUES(?, ?, ?, ?)");
+  for (std::size_t i = 0; i < evaluations.size(); ++i)
+    s.bind(1, c.key).bind(2, static_cast<int>(i)).bind(3, evaluations[i].evaluation).bind(4, evaluations[i].label.dump()).run();
+  t.commit();
+}
+
+std::vector<CellEvaluation> ResultsDb::cell_evaluations(const std::string& cell_key) const {
+  Statement s(db_, "SELECT evaluation, label FROM cell_evaluations WHERE cell = ? ORDER BY position");
+  s.bind(1, cell_key);
+  std::vector<CellEvaluation> v;
+  while (s.step()) v.push_back({s.text(0), s.json(1)});
+  return v;
+}
+
+std::int64_t ResultsDb::begin_run(const nlohmann::json& run) {
+  Statement(db_, "INSERT INTO runs(info) VALUES(?)").bind(1, run.dump()).run();
+  return sqlite3_last_insert_rowid(db_);
+}
+
+void ResultsDb::finish_run(std::int64_t id, const nlohmann::json& run) {
+  Statement(db_, "UPDATE runs SET info = ? WHERE id = ?").bind(1, run.dump()).bind(2, id).run();
+}
+
+nlohmann::json ResultsDb::runs() const {
+  Statement s(db_, "SELECT info FROM runs ORDER BY id");
+  nlohmann::json v = nlohmann::json::array();
+  while (s.step()) v.push_back(s.json(0));
+  return v;
+}
+
+std::string ResultsDb::results_digest() const {
+  std::string all;
+  auto add = [&](const char* sql, int columns) {
+    Statement s(db_, sql);
+    while (s.step()) {
+      for (int c = 0; c < columns; ++c) all += s.text(c) + '\x1f';
+      all += '\x1e';
+    }
+    all += '\x1d';
+  };
+  add("SELECT key, experiment, ordinal, kind, study, object, task, design, definition, result FROM cells ORDER BY key",
+      10);
+  add("SELECT cell, position, evaluation, label FROM cell_evaluations ORDER BY cell, position", 4);
+  add("SELECT key, kind, design, indices, summary FROM evaluations ORDER BY key", 5);
+  add("SELECT key, parameters FROM designs ORDER BY key", 2);
+  add("SELECT evaluation, round, position, outcome, record FROM grasps ORDER BY evaluation, round, position", 5);
+  return content_hash(all);
+}
+
+void ResultsDb::merge_from(const std::filesystem::path& other) {
+  { ResultsDb check(other, true); }  // names the file when it is not a results database
+  Statement(db_, "ATTACH DATABASE ? AS src").bind(1, other.string()).run();
+  try {
+    Transaction t(db_);
+    exec("INSERT OR REPLACE INTO main.experiments SELECT * FROM src.experiments");
+    for (const char* table : {"designs", "evaluations", "grasps", "cells", "cell_evaluations"})
+      exec(("INSERT OR IGNORE INTO main." + std::string(table) + " SELECT * FROM src." + table).c_str());
+    exec("INSERT INTO main.runs(info) SELECT info FROM src.runs ORDER BY id");
+    t.commit();
+  } catch (...) {
+    sqlite3_exec(db_, "DETACH DATABASE src", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec("DETACH DATABASE src");
+}
+
+void ResultsDb::export_csv(const std::filesystem::path& dir) const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  std::ofstream ev(dir / "evaluations.csv"), gr(dir / "grasps.csv");
+  if (!ev || !gr) throw InputError(dir.string() + ": cannot write the CSV files there");
+  const char* indices[] = {"S", "R", "C", "W", "A"};
+  ev << "experiment,cell,ordinal,kind,object,task,design,label,evaluation";
+  std::vector<std::string> params;
+  {
+    Statement s(db_, "SELECT parameters FROM designs LIMIT 1");
+    const nlohmann::json first = s.step() ? s.json(0) : nlohmann::json::object();
+    for (const auto& [k, v] : first.items())
+      if (k != "name") params.push_back(k);
+  }
+  for (const auto& p : params) ev << "," << p;
+  for (const char* k : indices) ev << "," << k << "," << k << "_low," << k << "_high," << k << "_n";
+  ev << ",V,zeta,Q,success,missed,dropped,slipped,collision,interference,unstable,seconds\n";
+  Statement s(db_,
+              "SELECT c.experiment, c.key, c.ordinal, c.kind, c.object, c.task, c.design, ce.label, e.key, "
+              "d.parameters, e.indices, e.seconds FROM cells c JOIN cell_evaluations ce ON ce.cell = c.key "
+              "JOIN evaluations e ON e.key = ce.evaluation LEFT JOIN designs d ON d.key = e.design "
+              "ORDER BY c.experiment, c.ordinal, ce.position");
+  while (s.step()) {
+    for (int c = 0; c < 9; ++c) ev << (c ? "," : "") << csv_field(s.text(c));
+    const nlohmann::json design = s.text(9).empty() ? nlohmann::json::object() : s.json(9);
+    for (const auto& p : params) ev << "," << (design.contains(p) ? num(design[p].get<double>()) : "");
+    const nlohmann::json x = s.json(10);
+    const bool has_indices = x.contains("S");
+    for (const char* k : indices) {
+      if (has_indices)
+        ev << "," << num(x[k]["value"]) << "," << num(x[k]["low"]) << "," << num(x[k]["high"]) << ","
+           << x[k]["n"].get<long long>();
+      else
+        ev << ",,,,";
+    }
+    if (has_indices) {
+      ev << "," << num(x["V"]) << "," << num(x["zeta"]) << "," << num(x["Q"]);
+      for (const char* o : {"success", "missed", "dropped", "slipped", "collision", "interference", "unstable"})
+        ev << "," << x["outcomes"][o].get<long long>();
+    } else {
+      ev << ",,,,,,,,,,";
+    }
+    ev << "," << num(s.real(11)) << "\n";
+  }
+  gr << "evaluation,round,position,grasp_index,outcome,class,end_reason,before_x,before_y,before_z,before_qw,before_qx,"
+        "before_qy,before_qz,after_x,after_y,after_z,after_qw,after_qx,after_qy,after_qz,interference,slip_m,"
+        "wrench_epsilon,wrench_volume,sim_time_s,steps,wall_ms\n";
+  Statement g(db_, "SELECT evaluation, round, position, outcome, record, wall_ms FROM grasps "
+                   "ORDER BY evaluation, round, position");
+  while (g.step()) {
+    const nlohmann::json r = g.json(4);
+    gr << g.text(0) << "," << g.integer(1) << "," << g.integer(2) << ","
+       << (r.contains("index") ? std::to_string(r["index"].get<long long>()) : std::string()) << "," << g.text(3)
+       << "," << csv_field(r.value("class", "")) << "," << csv_field(r.value("end_reason", ""));
+    for (const char* pose : {"X_GO_before", "X_GO_after"}) {
+      for (int i = 0; i < 3; ++i) gr << "," << num(r[pose]["position"][i]);
+      for (int i = 0; i < 4; ++i) gr << "," << num(r[pose]["quaternion_wxyz"][i]);
+    }
+    gr << "," << num(r["interference"]) << "," << num(r["slip_m"]) << "," << num(r["wrench_epsilon"]) << ","
+       << num(r["wrench_volume"]) << "," << num(r["sim_time_s"]) << "," << r["steps"].get<long long>() << ","
+       << num(g.real(5)) << "\n";
+  }
+}
+
+}  // namespace glab

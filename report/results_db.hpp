@@ -1,0 +1,106 @@
+// The results database: one SQLite file per output folder holding everything a run produced, enough to recompute
+// every index and redraw every plot without simulating again. The runner writes it; reports and exports read it.
+//
+// Tables (JSON columns hold the same JSON the CLI prints; doubles round-trip exactly):
+//   experiments       name, the experiment file's text, and the keys of its cells in order (the latest expansion)
+//   designs           key (of the parameters) -> parameters in user units
+//   evaluations       key (content hash of every input) -> kind (evaluation | sweep), labels, indices, summary
+//   grasps            per evaluation: round (0 targets, 1 perturbed, 2 swept), position, outcome, record, wall_ms
+//   cells             key -> experiment, ordinal, kind, object, task, design, definition, result
+//   cell_evaluations  the evaluations of a cell, in order, with their labels (slice point, trial number, ...)
+//   runs              one row per `gripperlab run` (start, end, shard, threads, version); not part of the results
+//
+// Crash safety: WAL journal; an evaluation (its row and all its grasps) and a cell are each one transaction, so a
+// killed writer leaves whole evaluations and whole cells, and a concurrent reader never sees half of either. Keys are
+// primary keys and writes are INSERT OR IGNORE: a restarted run cannot double anything.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace glab {
+
+struct StoredGrasp {
+  int round = 0;  // 0 the evaluation's targets, 1 perturbed successes, 2 swept offsets
+  int position = 0;
+  std::string outcome;
+  nlohmann::json record;  // record_to_json() without its timing
+  double wall_ms = 0;
+};
+
+struct StoredEvaluation {
+  std::string key;
+  std::string kind = "evaluation";  // or "sweep"
+  std::string design_key;
+  nlohmann::json design;   // parameters, user units
+  nlohmann::json indices;  // indices_to_json(), or a sweep's class counts
+  nlohmann::json summary;  // set sizes, feasibility, validity, ...
+  double seconds = 0;
+};
+
+struct StoredCell {
+  std::string key;
+  std::string experiment;
+  int ordinal = 0;  // position in the experiment's expansion
+  std::string kind, study, object, task, design;
+  nlohmann::json definition;  // every input that went into its key
+  nlohmann::json result;      // a cell kind's own summary (best trial, class shares, ...)
+  double seconds = 0;
+};
+
+struct CellEvaluation {
+  std::string evaluation;  // key
+  nlohmann::json label;    // e.g. {"cut_depth": 0.01} for a slice point, {"number": 3, "phase": "seed"} for a trial
+};
+
+class ResultsDb {
+ public:
+  // Opens or creates the file. Throws InputError naming it when it cannot be opened or is not a GripperLab database.
+  explicit ResultsDb(const std::filesystem::path& file, bool read_only = false);
+  ~ResultsDb();
+  ResultsDb(const ResultsDb&) = delete;
+  ResultsDb& operator=(const ResultsDb&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+  void put_experiment(const std::string& name, const std::string& text, const std::vector<std::string>& cell_keys);
+  // The cell keys of the experiment's latest expansion (empty when unknown).
+  std::vector<std::string> experiment_cells(const std::string& name) const;
+  std::vector<std::string> experiments() const;
+  std::string experiment_text(const std::string& name) const;
+
+  std::optional<StoredEvaluation> evaluation(const std::string& key) const;
+  void put_evaluation(const StoredEvaluation& e, const std::vector<StoredGrasp>& grasps);  // one transaction
+  std::vector<StoredGrasp> grasps(const std::string& evaluation_key) const;
+
+  std::optional<StoredCell> cell(const std::string& key) const;
+  void put_cell(const StoredCell& c, const std::vector<CellEvaluation>& evaluations);  // one transaction
+  std::vector<CellEvaluation> cell_evaluations(const std::string& cell_key) const;
+
+  std::int64_t begin_run(const nlohmann::json& run);
+  void finish_run(std::int64_t id, const nlohmann::json& run);
+  nlohmann::json runs() const;
+
+  // A hash of every result (cells, evaluations, grasps) in key order, leaving out timings and run metadata: two
+  // databases with the same digest hold the same results.
+  std::string results_digest() const;
+  // Copies every row of another database in (INSERT OR IGNORE), in one transaction.
+  void merge_from(const std::filesystem::path& other);
+  // evaluations.csv (one row per evaluation of each cell) and grasps.csv (one row per grasp).
+  void export_csv(const std::filesystem::path& dir) const;
+
+ private:
+  void exec(const char* sql) const;
+  sqlite3* db_ = nullptr;
+  std::filesystem::path path_;
+};
+
+// 16 hex digits of a 64-bit FNV-1a hash: the content addresses of the cache.
+std::string content_hash(const std::string& bytes);
+
+}  // namespace glab

@@ -1,0 +1,130 @@
+// gripperlab run | export | merge | report: experiment batches and their results database.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "geometry/errors.hpp"
+#include "report/results_db.hpp"
+#include "report/summary_report.hpp"
+#include "runner/batch.hpp"
+#include "runner/commands/commands.hpp"
+
+namespace glab {
+namespace {
+
+struct RunArgs {
+  std::string experiment, out, shard = "0/1";
+  int threads = -1;
+  bool dry_run = false, no_report = false;
+};
+
+// A database path, or an output folder holding results.sqlite.
+std::filesystem::path database_of(const std::string& db_or_dir) {
+  const std::filesystem::path p(db_or_dir);
+  return std::filesystem::is_directory(p) ? results_path(p) : p;
+}
+
+// The experiment a database holds (reports and merges name it when there is exactly one).
+std::string only_experiment(const ResultsDb& db) {
+  const auto names = db.experiments();
+  if (names.size() != 1)
+    throw InputError(db.path().string() + ": holds " + std::to_string(names.size()) +
+                     " experiments; rule: name one with --experiment");
+  return names.front();
+}
+
+int run(const RunArgs& args) {
+  const Experiment e = load_experiment(args.experiment);
+  BatchOptions o;
+  o.out = args.out.empty() ? std::filesystem::path("out") / e.name : std::filesystem::path(args.out);
+  o.threads = args.threads;
+  std::tie(o.shard_index, o.shard_count) = parse_shard(args.shard);
+  if (args.dry_run) {
+    std::cout << describe_batch(e, o);
+    return 0;
+  }
+  const BatchSummary s = run_batch(e, o);
+  std::printf("%s: %zu cells (shard %d/%d: %zu): %zu run, %zu already in the database, %zu failed; %zu evaluations "
+              "simulated, %zu read back; %zu grasps in %.1f s\n",
+              e.name.c_str(), s.cells, o.shard_index, o.shard_count, s.cells_in_shard, s.cells_done, s.cells_cached,
+              s.cells_failed, s.evaluations_simulated, s.evaluations_cached, s.grasps_simulated, s.seconds);
+  for (const auto& f : s.failures) std::fprintf(stderr, "gripperlab: error: cell %s\n", f.c_str());
+  std::printf("results %s\n", results_path(o.out).string().c_str());
+  if (!args.no_report) {
+    const ResultsDb db(results_path(o.out), true);
+    const std::filesystem::path report = o.out / "report.html";
+    write_summary_report(db, e.name, report);
+    std::printf("report  %s\n", report.string().c_str());
+  }
+  return s.cells_failed ? 1 : 0;
+}
+
+}  // namespace
+
+void add_run_commands(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run an experiment file (objects x tasks x designs x studies) into a "
+                                            "results database, skipping work already done, then write its report");
+  cmd->add_option("experiment", args->experiment, "Experiment YAML (see experiments/)")->required();
+  cmd->add_option("--out", args->out, "Output folder (default out/NAME): results.sqlite and report.html");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core; default: the file's); results "
+                                              "do not depend on it")
+      ->check(CLI::Range(0, 256));
+  cmd->add_option("--shard", args->shard, "Run shard I of N (0-based): the cells whose position is I modulo N")
+      ->capture_default_str();
+  cmd->add_flag("--dry-run", args->dry_run, "List the expanded cells and the grasps they plan; simulate nothing");
+  cmd->add_flag("--no-report", args->no_report, "Do not write report.html");
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+
+  auto export_db = std::make_shared<std::string>();
+  auto csv_dir = std::make_shared<std::string>();
+  auto digest = std::make_shared<bool>(false);
+  CLI::App* ex = app.add_subcommand("export", "Export a results database as CSV (one row per evaluation and per "
+                                               "grasp), or print its results digest");
+  ex->add_option("database", *export_db, "results.sqlite, or an output folder")->required();
+  ex->add_option("--csv", *csv_dir, "Folder for evaluations.csv and grasps.csv");
+  ex->add_flag("--digest", *digest, "Print a hash of every result (timings left out): equal digests, equal results");
+  ex->callback([export_db, csv_dir, digest] {
+    const ResultsDb db(database_of(*export_db), true);
+    if (csv_dir->empty() && !*digest) throw InputError("export: give --csv DIR or --digest");
+    if (*digest) std::printf("%s\n", db.results_digest().c_str());
+    if (!csv_dir->empty()) {
+      db.export_csv(*csv_dir);
+      std::printf("wrote %s/evaluations.csv, %s/grasps.csv\n", csv_dir->c_str(), csv_dir->c_str());
+    }
+  });
+
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_in = std::make_shared<std::vector<std::string>>();
+  CLI::App* mg = app.add_subcommand("merge", "Merge shard databases into one (the same results as one machine's run)");
+  mg->add_option("out", *merge_out, "The merged results.sqlite, or a folder for it (created when missing)")->required();
+  mg->add_option("shards", *merge_in, "Shard databases or output folders")->required();
+  mg->callback([merge_out, merge_in] {
+    std::filesystem::path out(*merge_out);
+    if (out.extension() != ".sqlite") {
+      std::filesystem::create_directories(out);
+      out = results_path(out);
+    }
+    ResultsDb db(out);
+    for (const auto& s : *merge_in) db.merge_from(database_of(s));
+    std::printf("merged %zu databases into %s\n", merge_in->size(), out.string().c_str());
+  });
+
+  auto report_db = std::make_shared<std::string>();
+  auto report_out = std::make_shared<std::string>();
+  auto report_experiment = std::make_shared<std::string>();
+  CLI::App* rp = app.add_subcommand("report", "Write the HTML report of a results database (never simulates)");
+  rp->add_option("database", *report_db, "results.sqlite, or an output folder")->required();
+  rp->add_option("--out", *report_out, "HTML file (default: report.html beside the database)");
+  rp->add_option("--experiment", *report_experiment, "The experiment, when the database holds several");
+  rp->callback([report_db, report_out, report_experiment] {
+    const std::filesystem::path path = database_of(*report_db);
+    const ResultsDb db(path, true);
+    const std::string name = report_experiment->empty() ? only_experiment(db) : *report_experiment;
+    const std::filesystem::path out = report_out->empty() ? path.parent_path() / "report.html" : std::filesystem::path(*report_out);
+    write_summary_report(db, name, out);
+    std::printf("wrote %s\n", out.string().c_str());
+  });
+}
+
+}  // namespace glab

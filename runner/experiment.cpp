@@ -1,0 +1,329 @@
+#include "runner/experiment.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "geometry/errors.hpp"
+#include "geometry/finger.hpp"
+#include "runner/design_io.hpp"
+#include "runner/yaml_map.hpp"
+#include "sim/quality_indices.hpp"
+
+namespace glab {
+namespace {
+
+const std::set<std::string> kKinds = {"evaluate", "slice", "slice2d", "sweep", "optimize"};
+
+bool looks_like_path(const std::string& s) { return s.find('/') != std::string::npos || s.find('.') != std::string::npos; }
+
+// A path in the file, relative to the file's folder.
+std::string resolve_path(const std::filesystem::path& source, const std::string& value) {
+  const std::filesystem::path p(value);
+  return p.is_absolute() ? value : (source.parent_path() / p).lexically_normal().string();
+}
+
+std::string key_name(const YAML::Node& key, const std::string& source) {
+  if (!key.IsScalar() || key.Scalar().empty())
+    throw InputError(yaml_at(source, key) + ": a name must be a non-empty text");
+  const std::string& s = key.Scalar();
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+      throw InputError(yaml_at(source, key) + ": name '" + s + "'; rule: letters, digits, '-', '_' and '.' only");
+  return s;
+}
+
+template <typename Def>
+void check_names(const StrictMap& study, const std::string& key, const std::vector<Def>& defs,
+                 std::vector<std::string>& out) {
+  out = study.texts(key);
+  for (const std::string& n : out) {
+    bool found = false;
+    std::string known;
+    for (const Def& d : defs) {
+      found = found || d.name == n;
+      known += (known.empty() ? "" : ", ") + d.name;
+    }
+    if (!found)
+      throw InputError(study.at(key) + ": key '" + key + "': unknown name '" + n + "'; rule: one of " + known);
+  }
+  if (out.empty())
+    for (const Def& d : defs) out.push_back(d.name);
+}
+
+StudyAxis parse_axis(const StrictMap& m, const std::string& suffix) {
+  StudyAxis a;
+  if (!m.has("param" + suffix)) throw InputError(yaml_at(m.source(), m.get("kind")) + ": the study needs 'param" + suffix + "'");
+  a.param = m.text("param" + suffix, "");
+  if (!find_finger_parameter(a.param)) {
+    std::string known;
+    for (const auto& p : finger_parameters()) known += (known.empty() ? "" : ", ") + std::string(p.name);
+    throw InputError(m.at("param" + suffix) + ": key 'param" + suffix + "': unknown parameter '" + a.param +
+                     "'; rule: one of " + known);
+  }
+  for (const std::string k : {"from", "to"})
+    if (!m.has(k + suffix)) throw InputError(m.at("param" + suffix) + ": the study needs '" + k + suffix + "'");
+  a.from = m.number("from" + suffix, 0);
+  a.to = m.number("to" + suffix, 0);
+  a.steps = static_cast<int>(m.integer("steps" + suffix, 5, 1, 1000));
+  return a;
+}
+
+}  // namespace
+
+std::string Cell::label() const {
+  return study->name + "/" + object->name + "/" + task->name + "/" + design->name;
+}
+
+std::size_t Cell::planned_evaluations() const {
+  const StudyDef& s = *study;
+  if (s.kind == "slice") return static_cast<std::size_t>(s.first.steps);
+  if (s.kind == "slice2d") return static_cast<std::size_t>(s.first.steps) * static_cast<std::size_t>(s.second.steps);
+  if (s.kind == "optimize")
+    return static_cast<std::size_t>(s.seed_designs) + static_cast<std::size_t>(s.starts * s.max_evaluations);
+  return 1;
+}
+
+std::size_t Cell::planned_grasps() const {
+  if (study->kind == "sweep") {
+    std::size_t n = 1;
+    for (const OffsetAxis& a : study->offsets)
+      n *= static_cast<std::size_t>(std::floor((a.to - a.from) / a.step + 1e-9)) + 1;
+    return n + 1;  // and the nominal grasp
+  }
+  return planned_evaluations() * study->grasps;
+}
+
+Experiment load_experiment(const std::filesystem::path& file) {
+  return parse_experiment(read_text_file(file.string(), "experiment"), file);
+}
+
+Experiment parse_experiment(const std::string& text, const std::filesystem::path& source_path) {
+  const std::string source = source_path.string();
+  const YAML::Node root = load_yaml(text, source, "experiment");
+  const StrictMap m(root, source, "the experiment",
+                    {"name", "seed", "grasps", "threads", "weights", "stress_limit", "volume_limit", "objects",
+                     "tasks", "designs", "studies"});
+  Experiment e;
+  e.source = source_path;
+  e.text = text;
+  if (!m.has("name")) throw InputError(source + ": the experiment needs a 'name'");
+  e.name = key_name(m.get("name"), source);
+  e.seed = static_cast<std::uint64_t>(m.integer("seed", 1, 0, 1LL << 62));
+  e.grasps = static_cast<std::size_t>(m.integer("grasps", 100, 1, 1000000));
+  e.threads = static_cast<int>(m.integer("threads", 0, 0, 256));
+  e.weights = m.text("weights", e.weights);
+  try {
+    parse_weights(e.weights);
+  } catch (const InputError& err) {
+    throw InputError(m.at("weights") + ": key 'weights': " + err.what());
+  }
+  e.stress_limit = m.number("stress_limit", e.stress_limit, 1e-9, 1e15, "stress_limit > 0 (Pa)");
+  e.volume_limit_cm3 = m.number("volume_limit", e.volume_limit_cm3, 1e-9, 1e9, "volume_limit > 0 (cm^3)");
+
+  auto section = [&](const char* key) {
+    if (!m.has(key) || !m.get(key).IsMap() || m.get(key).size() == 0)
+      throw InputError((m.has(key) ? m.at(key) : source) + ": the experiment needs '" + key +
+                       "': a map of at least one name");
+    return m.get(key);
+  };
+  for (const auto& item : section("objects")) {
+    ObjectDef o;
+    o.name = key_name(item.first, source);
+    const StrictMap d(item.second, source, "object '" + o.name + "'", {"object", "unit"});
+    if (!d.has("object")) throw InputError(yaml_at(source, item.first) + ": object '" + o.name + "' needs 'object'");
+    o.object = d.text("object", "");
+    if (looks_like_path(o.object)) o.object = resolve_path(source_path, o.object);
+    o.unit = d.text("unit", "m");
+    if (looks_like_path(o.object) && !std::filesystem::exists(o.object))
+      throw InputError(d.at("object") + ": object '" + o.name + "': no such file " + o.object);
+    e.objects.push_back(o);
+  }
+  for (const auto& item : section("tasks")) {
+    TaskDef t;
+    t.name = key_name(item.first, source);
+    const StrictMap d(item.second, source, "task '" + t.name + "'", {"task", "scene", "grasp"});
+    t.task = d.text("task", "all");
+    if (looks_like_path(t.task)) t.task = resolve_path(source_path, t.task);
+    t.scene = d.text("scene", "auto");
+    if (looks_like_path(t.scene)) t.scene = resolve_path(source_path, t.scene);
+    t.grasp = d.numbers("grasp", 6);
+    for (const std::string* f : {&t.task, &t.scene})
+      if (looks_like_path(*f) && !std::filesystem::exists(*f))
+        throw InputError(d.at(f == &t.task ? "task" : "scene") + ": task '" + t.name + "': no such file " + *f);
+    e.tasks.push_back(t);
+  }
+  for (const auto& item : section("designs")) {
+    DesignDef x;
+    x.name = key_name(item.first, source);
+    const YAML::Node body = item.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : item.second;
+    const StrictMap d(body, source, "design '" + x.name + "'", {"file", "set", "molded", "mould_opening"});
+    if (d.has("file")) x.file = resolve_path(source_path, d.text("file", ""));
+    if (d.has("set")) {
+      const YAML::Node set = d.get("set");
+      if (!set.IsMap()) throw InputError(d.at("set") + ": key 'set': rule: a map of parameter: value");
+      for (const auto& kv : set) {
+        const std::string name = kv.first.as<std::string>();
+        if (!find_finger_parameter(name))
+          throw InputError(yaml_at(source, kv.first) + ": design '" + x.name + "': unknown parameter '" + name + "'");
+        if (!kv.second.IsScalar())
+          throw InputError(yaml_at(source, kv.second) + ": design '" + x.name + "': '" + name + "' must be a number");
+        x.overrides.push_back(name + "=" + kv.second.Scalar());
+      }
+    }
+    x.molded = d.boolean("molded", false);
+    x.mould_opening = d.number("mould_opening", x.mould_opening, 0, 1, "0 <= mould_opening <= 1 m");
+    // Validate now, so a bad design is an error of this file before anything runs.
+    try {
+      FingerDesign fd = x.file.empty() ? FingerDesign{} : load_design_file(x.file);
+      for (const std::string& o : x.overrides) apply_override(fd, o);
+      validate(fd);
+    } catch (const InputError& err) {
+      throw InputError(yaml_at(source, item.first) + ": design '" + x.name + "': " + err.what());
+    }
+    e.designs.push_back(x);
+  }
+
+  if (!m.has("studies") || !m.get("studies").IsSequence() || m.get("studies").size() == 0)
+    throw InputError((m.has("studies") ? m.at("studies") : source) +
+                     ": the experiment needs 'studies': a list of at least one study");
+  std::map<std::string, int> names;
+  for (const auto& node : m.get("studies")) {
+    const StrictMap s(node, source, "a study",
+                      {"kind", "name", "objects", "tasks", "designs", "grasps", "seed", "weights", "param", "from",
+                       "to", "steps", "param2", "from2", "to2", "steps2", "offsets", "params", "bounds",
+                       "seed_designs", "starts", "max_evaluations", "xtol"});
+    StudyDef st;
+    st.kind = s.text("kind", "");
+    if (!kKinds.count(st.kind))
+      throw InputError((s.has("kind") ? s.at("kind") : yaml_at(source, node)) + ": study kind '" + st.kind +
+                       "'; rule: one of evaluate, slice, slice2d, sweep, optimize");
+    st.name = s.has("name") ? key_name(s.get("name"), source) : st.kind;
+    if (const int n = names[st.name]++; n > 0) {
+      st.name.push_back('-');
+      st.name.append(std::to_string(n + 1));
+    }
+    check_names(s, "objects", e.objects, st.objects);
+    check_names(s, "tasks", e.tasks, st.tasks);
+    check_names(s, "designs", e.designs, st.designs);
+    st.grasps = static_cast<std::size_t>(s.integer("grasps", static_cast<long long>(e.grasps), 1, 1000000));
+    st.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long long>(e.seed), 0, 1LL << 62));
+    st.weights = s.text("weights", e.weights);
+    try {
+      parse_weights(st.weights);
+    } catch (const InputError& err) {
+      throw InputError(s.at("weights") + ": key 'weights': " + err.what());
+    }
+    const std::set<std::string> slice_keys = {"param", "from", "to", "steps"},
+                                slice2_keys = {"param2", "from2", "to2", "steps2"},
+                                sweep_keys = {"offsets"},
+                                opt_keys = {"params", "bounds", "seed_designs", "starts", "max_evaluations", "xtol"};
+    auto forbid = [&](const std::set<std::string>& keys) {
+      for (const auto& k : keys)
+        if (s.has(k)) throw InputError(s.at(k) + ": key '" + k + "' does not apply to a " + st.kind + " study");
+    };
+    if (st.kind != "slice" && st.kind != "slice2d") forbid(slice_keys);
+    if (st.kind != "slice2d") forbid(slice2_keys);
+    if (st.kind != "sweep") forbid(sweep_keys);
+    if (st.kind != "optimize") forbid(opt_keys);
+    if (st.kind == "slice" || st.kind == "slice2d") st.first = parse_axis(s, "");
+    if (st.kind == "slice2d") {
+      st.second = parse_axis(s, "2");
+      if (st.second.param == st.first.param)
+        throw InputError(s.at("param2") + ": key 'param2': '" + st.second.param + "' is already 'param'");
+    }
+    if (st.kind == "sweep") {
+      if (!s.has("offsets") || !s.get("offsets").IsMap() || s.get("offsets").size() == 0 ||
+          s.get("offsets").size() > 2)
+        throw InputError((s.has("offsets") ? s.at("offsets") : yaml_at(source, node)) +
+                         ": a sweep needs 'offsets': one or two of x, y, z (m), roll, yaw (deg) -> [from, to, step]");
+      const StrictMap o(s.get("offsets"), source, "offsets", {"x", "y", "z", "roll", "yaw"});
+      for (const auto& kv : s.get("offsets")) {
+        OffsetAxis a;
+        a.axis = kv.first.as<std::string>();
+        const std::vector<double> v = o.numbers(a.axis, 3);
+        a.from = v[0];
+        a.to = v[1];
+        a.step = v[2];
+        if (!(a.step > 0) || a.to < a.from || (a.to - a.from) / a.step > 100000)
+          throw InputError(o.at(a.axis) + ": offset '" + a.axis +
+                           "': rule: [from, to, step] with from <= to, step > 0, at most 100,000 steps");
+        st.offsets.push_back(a);
+      }
+    }
+    if (st.kind == "optimize") {
+      st.params = s.texts("params");
+      if (st.params.empty()) st.params = {"cut_depth", "cut_angle", "cut_tilt"};
+      for (const auto& p : st.params)
+        if (!find_finger_parameter(p))
+          throw InputError(s.at("params") + ": key 'params': unknown parameter '" + p + "'");
+      if (s.has("bounds")) {
+        const YAML::Node b = s.get("bounds");
+        if (!b.IsMap()) throw InputError(s.at("bounds") + ": key 'bounds': rule: a map of parameter: [low, high]");
+        std::set<std::string> allowed(st.params.begin(), st.params.end());
+        const StrictMap bm(b, source, "bounds (of the optimised params)", allowed);
+        for (const auto& kv : b) {
+          const std::string p = kv.first.as<std::string>();
+          const std::vector<double> v = bm.numbers(p, 2);
+          if (!(v[0] < v[1])) throw InputError(bm.at(p) + ": bounds of '" + p + "': rule: [low, high] with low < high");
+          st.bounds.push_back({p, {v[0], v[1]}});
+        }
+      }
+      st.seed_designs = static_cast<int>(s.integer("seed_designs", 10, 0, 100000));
+      st.starts = static_cast<int>(s.integer("starts", 1, 1, 1000));
+      st.max_evaluations = static_cast<int>(s.integer("max_evaluations", 40, 1, 100000));
+      st.xtol = s.number("xtol", 1e-3, 1e-12, 1, "0 < xtol <= 1 (normalised)");
+    }
+    if (st.kind == "slice" || st.kind == "slice2d" || st.kind == "optimize")
+      for (const std::string& d : st.designs)
+        for (const DesignDef& x : e.designs)
+          if (x.name == d && x.molded)
+            throw InputError(s.at("kind") + ": a " + st.kind + " study varies the design, but design '" + d +
+                             "' is molded (its geometry is the object's imprint); rule: list only plain designs "
+                             "in 'designs'");
+    e.studies.push_back(st);
+  }
+  return e;
+}
+
+std::vector<Cell> expand_cells(const Experiment& e) {
+  auto find = [](const auto& defs, const std::string& name) {
+    for (const auto& d : defs)
+      if (d.name == name) return &d;
+    GLAB_ASSERT(false);
+    return &defs.front();
+  };
+  std::vector<Cell> cells;
+  for (const StudyDef& s : e.studies)
+    for (const std::string& o : s.objects)
+      for (const std::string& t : s.tasks)
+        for (const std::string& d : s.designs) {
+          Cell c;
+          c.ordinal = static_cast<int>(cells.size());
+          c.study = &s;
+          c.object = find(e.objects, o);
+          c.task = find(e.tasks, t);
+          c.design = find(e.designs, d);
+          cells.push_back(c);
+        }
+  return cells;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  int i = -1, n = -1;
+  try {
+    std::size_t a = 0, b = 0;
+    if (slash != std::string::npos) {
+      i = std::stoi(text.substr(0, slash), &a);
+      n = std::stoi(text.substr(slash + 1), &b);
+      if (a != slash || b != text.size() - slash - 1) i = -1;
+    }
+  } catch (const std::exception&) {
+    i = -1;
+  }
+  if (i < 0 || n < 1 || i >= n)
+    throw InputError("--shard '" + text + "': rule: I/N with 0 <= I < N, e.g. 0/4 (the first of four shards)");
+  return {i, n};
+}
+
+}  // namespace glab

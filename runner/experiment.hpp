@@ -1,0 +1,109 @@
+// Experiment files: one YAML describes a study matrix, objects x tasks x designs, and the kinds of study run over it.
+// Paths inside are relative to the file's folder. Lengths in m, angles in degrees, force in N, stress in Pa,
+// volume in cm^3, as everywhere at the user boundary.
+//
+//   name: quickstart                  # required; names the output folder and the database's experiment
+//   seed: 1                           # defaults for every study (each study may override grasps, seed, weights)
+//   grasps: 40                        # filtered targets simulated per evaluation
+//   threads: 0                        # 0: one per core (results never depend on it)
+//   weights: S=1,R=1,C=1,W=1,A=1,V=1,zeta=1
+//   stress_limit: 25e6                # Pa, sigma_limit of zeta
+//   volume_limit: 100                 # cm^3 per finger, Vmax of V
+//   objects:                          # name -> {object: built-in name or mesh file, unit: m|cm|mm|um|in}
+//     rotorcap: {object: rotorcap}
+//   tasks:                            # name -> {task: all|top|side|FILE, scene: auto|rotor|belt|table|FILE,
+//     side: {task: side, scene: rotor}  #          grasp: [x, y, z, roll, pitch, yaw] the nominal grasp}
+//   designs:                          # name -> {file: DESIGN.yaml, set: {param: value}, molded: bool,
+//     standard: {}                    #          mould_opening: m}; no file: the default design
+//     cutout: {file: designs/c-cutout.yaml, set: {cut_depth: 0.015}}
+//   studies:                          # each over all objects, tasks and designs unless it lists some
+//     - {kind: evaluate}
+//     - {kind: slice, designs: [cutout], param: cut_depth, from: 0, to: 0.03, steps: 7}
+//     - {kind: slice2d, param: cut_angle, from: 0, to: 180, steps: 5, param2: cut_depth, from2: 0, to2: 0.03, steps2: 4}
+//     - {kind: sweep, offsets: {x: [-0.025, 0.025, 0.005], z: [-0.025, 0.025, 0.005]}}   # [from, to, step]
+//     - {kind: optimize, params: [cut_depth, cut_angle, cut_tilt], bounds: {cut_angle: [0, 180]},
+//        seed_designs: 10, starts: 1, max_evaluations: 40, xtol: 0.001}
+//
+// A cell is one study applied to one object, task and design; the expansion order (studies, then objects, tasks,
+// designs as written) is the cells' ordinal, which shards and reports use.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace glab {
+
+struct ObjectDef {
+  std::string name, object, unit = "m";
+};
+struct TaskDef {
+  std::string name, task = "all", scene = "auto";
+  std::vector<double> grasp;  // nominal grasp, x y z (m) roll pitch yaw (deg); empty: the default one
+};
+struct DesignDef {
+  std::string name, file;               // file: resolved path, or empty for the default design
+  std::vector<std::string> overrides;   // NAME=VALUE, user units
+  bool molded = false;
+  double mould_opening = 0.002;         // m
+};
+struct StudyAxis {
+  std::string param;
+  double from = 0, to = 0;
+  int steps = 1;
+};
+struct OffsetAxis {
+  std::string axis;  // x, y, z (m), roll, yaw (deg)
+  double from = 0, to = 0, step = 0;
+};
+struct StudyDef {
+  std::string name, kind;  // kind: evaluate, slice, slice2d, sweep, optimize
+  std::vector<std::string> objects, tasks, designs;  // the names it runs over
+  std::size_t grasps = 0;
+  std::uint64_t seed = 0;
+  std::string weights;
+  StudyAxis first, second;           // slice, slice2d
+  std::vector<OffsetAxis> offsets;   // sweep
+  std::vector<std::string> params;   // optimize
+  std::vector<std::pair<std::string, std::pair<double, double>>> bounds;  // optimize, user units
+  int seed_designs = 10, starts = 1, max_evaluations = 40;
+  double xtol = 1e-3;
+};
+struct Experiment {
+  std::string name;
+  std::filesystem::path source;  // the file
+  std::string text;              // its contents
+  std::uint64_t seed = 1;
+  std::size_t grasps = 100;
+  int threads = 0;
+  std::string weights = "S=1,R=1,C=1,W=1,A=1,V=1,zeta=1";
+  double stress_limit = 100e3;      // Pa
+  double volume_limit_cm3 = 100;
+  std::vector<ObjectDef> objects;
+  std::vector<TaskDef> tasks;
+  std::vector<DesignDef> designs;
+  std::vector<StudyDef> studies;
+};
+
+struct Cell {
+  int ordinal = 0;
+  const StudyDef* study = nullptr;
+  const ObjectDef* object = nullptr;
+  const TaskDef* task = nullptr;
+  const DesignDef* design = nullptr;
+  std::string label() const;  // "study/object/task/design"
+  // Evaluations (or, for a sweep, swept grasps) it plans: an upper bound for optimisations.
+  std::size_t planned_evaluations() const;
+  std::size_t planned_grasps() const;
+};
+
+// Throws InputError naming the file, line, key and rule for anything malformed, unknown or out of range.
+Experiment load_experiment(const std::filesystem::path& file);
+Experiment parse_experiment(const std::string& text, const std::filesystem::path& source);
+
+std::vector<Cell> expand_cells(const Experiment& e);
+
+// "I/N" with 0 <= I < N; throws InputError otherwise.
+std::pair<int, int> parse_shard(const std::string& text);
+
+}  // namespace glab

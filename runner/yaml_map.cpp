@@ -1,0 +1,156 @@
+#include "runner/yaml_map.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+
+std::string yaml_at(const std::string& source, const YAML::Node& node) {
+  return source + ":" + std::to_string(node.Mark().line + 1);
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& source, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML (" + e.msg + ")");
+  }
+  if (!root.IsDefined() || root.IsNull()) throw InputError(source + ": the " + what + " file is empty");
+  return root;
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the " + what + " file (no such file or not readable)");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Eigen::Matrix3d rotation_from_rpy_degrees(double roll, double pitch, double yaw) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  return (Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch * kDeg, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll * kDeg, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Isometry3d pose_from_xyz_rpy_degrees(const std::vector<double>& v) {
+  GLAB_ASSERT(v.size() == 6);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() << v[0], v[1], v[2];
+  X.linear() = rotation_from_rpy_degrees(v[3], v[4], v[5]);
+  return X;
+}
+
+StrictMap::StrictMap(const YAML::Node& node, std::string source, std::string what, std::set<std::string> allowed)
+    : node_(node), source_(std::move(source)), what_(std::move(what)) {
+  if (!node.IsMap()) throw InputError(yaml_at(source_, node) + ": " + what_ + " must be a map");
+  for (const auto& item : node) {
+    const auto key = item.first.as<std::string>();
+    if (!allowed.count(key)) {
+      std::string keys;
+      for (const auto& k : allowed) keys += (keys.empty() ? "" : ", ") + k;
+      throw InputError(yaml_at(source_, item.first) + ": unknown key '" + key + "' in " + what_ + "; rule: one of " +
+                       keys);
+    }
+  }
+}
+
+std::string StrictMap::at(const std::string& key) const { return yaml_at(source_, node_[key]); }
+
+double StrictMap::number(const std::string& key, double fallback, double lo, double hi, const char* rule) const {
+  if (!has(key)) return fallback;
+  const double v = parse(node_[key], key);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream msg;
+    msg << at(key) << ": key '" << key << "' = " << v << " is out of range; rule: ";
+    if (rule) msg << rule;
+    else msg << lo << " <= " << key << " <= " << hi;
+    throw InputError(msg.str());
+  }
+  return v;
+}
+
+long long StrictMap::integer(const std::string& key, long long fallback, long long lo, long long hi) const {
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  long long v = 0;
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec == std::errc() && ptr == s.data() + s.size()) {
+      if (v < lo || v > hi)
+        throw InputError(at(key) + ": key '" + key + "' = " + s + " is out of range; rule: " + std::to_string(lo) +
+                         " <= " + key + " <= " + std::to_string(hi));
+      return v;
+    }
+  }
+  throw InputError(at(key) + ": key '" + key + "': '" + (n.IsScalar() ? n.Scalar() : "(not a scalar)") +
+                   "' is not a whole number");
+}
+
+bool StrictMap::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  if (n.IsScalar()) {
+    if (n.Scalar() == "true") return true;
+    if (n.Scalar() == "false") return false;
+  }
+  throw InputError(at(key) + ": key '" + key + "': rule: true or false");
+}
+
+std::string StrictMap::text(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  if (!node_[key].IsScalar()) throw InputError(at(key) + ": key '" + key + "': rule: a text value");
+  return node_[key].Scalar();
+}
+
+Eigen::Vector3d StrictMap::vector3(const std::string& key, const Eigen::Vector3d& fallback) const {
+  if (!has(key)) return fallback;
+  const std::vector<double> v = numbers(key, 3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+std::vector<double> StrictMap::numbers(const std::string& key, std::size_t count) const {
+  if (!has(key)) return {};
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence() || n.size() != count)
+    throw InputError(at(key) + ": key '" + key + "': rule: a list of " + std::to_string(count) + " numbers");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < count; ++i) v.push_back(parse(n[i], key));
+  return v;
+}
+
+std::vector<std::string> StrictMap::texts(const std::string& key) const {
+  if (!has(key)) return {};
+  const YAML::Node n = node_[key];
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence()) throw InputError(at(key) + ": key '" + key + "': rule: a name or a list of names");
+  std::vector<std::string> v;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) throw InputError(yaml_at(source_, item) + ": key '" + key + "': rule: a list of names");
+    v.push_back(item.Scalar());
+  }
+  return v;
+}
+
+double StrictMap::parse(const YAML::Node& n, const std::string& key) const {
+  double v = 0;
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    const char* first = s.data();
+    if (!s.empty() && *first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
+    if (ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v)) return v;
+  }
+  throw InputError(yaml_at(source_, n) + ": key '" + key + "': '" + (n.IsScalar() ? n.Scalar() : "(not a scalar)") +
+                   "' is not a number");
+}
+
+}  // namespace glab

@@ -1,0 +1,175 @@
+// The results database: round trips, no doubling, digests that see results and not timings, merging, bad files.
+#include "report/results_db.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../test_support.hpp"
+
+namespace glab {
+namespace {
+
+StoredEvaluation evaluation(const std::string& key, double q) {
+  StoredEvaluation e;
+  e.key = key;
+  e.design_key = "d-" + key;
+  e.design = {{"length", 0.1}, {"cut_angle", 90.0}};
+  e.indices = {{"Q", q}, {"S", {{"value", 0.1 + 0.2}, {"low", 1e-17}, {"high", 0.7}, {"n", 10}}}};
+  e.summary = {{"valid", true}};
+  e.seconds = 1.5;
+  return e;
+}
+
+std::vector<StoredGrasp> grasps(int n) {
+  std::vector<StoredGrasp> g;
+  for (int i = 0; i < n; ++i) g.push_back({0, i, "success", {{"index", i}, {"slip_m", 1.0 / 3 * i}}, 10.0 + i});
+  return g;
+}
+
+StoredCell cell(const std::string& key, int ordinal) {
+  StoredCell c;
+  c.key = key;
+  c.experiment = "x";
+  c.ordinal = ordinal;
+  c.kind = "evaluate";
+  c.study = "evaluate";
+  c.object = "cyl";
+  c.task = "side";
+  c.design = "flat";
+  c.definition = {{"seed", 1}};
+  c.result = {{"Q", 0.25}};
+  return c;
+}
+
+TEST(ResultsDb, StoresAndReadsBackExactly) {
+  const auto dir = test::temp_dir();
+  {
+    ResultsDb db(dir / "r.sqlite");
+    db.put_experiment("x", "name: x\n", {"c1", "c2"});
+    db.put_evaluation(evaluation("e1", 0.1 + 0.2), grasps(3));
+    db.put_cell(cell("c1", 0), {{"e1", {{"cut_depth", 0.01}}}});
+  }
+  const ResultsDb db(dir / "r.sqlite", true);
+  EXPECT_EQ(db.experiment_cells("x"), (std::vector<std::string>{"c1", "c2"}));
+  const auto e = db.evaluation("e1");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->indices["Q"].get<double>(), 0.1 + 0.2);  // bit for bit, not to a printed precision
+  EXPECT_EQ(e->indices["S"]["low"].get<double>(), 1e-17);
+  EXPECT_EQ(e->design["cut_angle"].get<double>(), 90.0);
+  const auto g = db.grasps("e1");
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[2].record["slip_m"].get<double>(), 1.0 / 3 * 2);
+  EXPECT_EQ(g[2].wall_ms, 12.0);
+  EXPECT_FALSE(db.evaluation("e2").has_value());
+  ASSERT_TRUE(db.cell("c1").has_value());
+  EXPECT_FALSE(db.cell("c2").has_value());
+  EXPECT_EQ(db.cell_evaluations("c1").at(0).label["cut_depth"].get<double>(), 0.01);
+}
+
+TEST(ResultsDb, WritingTheSameKeysAgainDoublesNothing) {
+  const auto dir = test::temp_dir();
+  ResultsDb db(dir / "r.sqlite");
+  db.put_evaluation(evaluation("e1", 0.5), grasps(3));
+  const std::string digest = db.results_digest();
+  db.put_evaluation(evaluation("e1", 0.5), grasps(3));
+  EXPECT_EQ(db.grasps("e1").size(), 3u);
+  EXPECT_EQ(db.results_digest(), digest);
+}
+
+TEST(ResultsDb, DigestSeesResultsButNotTimings) {
+  const auto dir = test::temp_dir();
+  ResultsDb a(dir / "a.sqlite"), b(dir / "b.sqlite"), c(dir / "c.sqlite");
+  StoredEvaluation slow = evaluation("e1", 0.5);
+  slow.seconds = 99;
+  auto slow_grasps = grasps(3);
+  for (auto& g : slow_grasps) g.wall_ms *= 7;
+  a.put_evaluation(evaluation("e1", 0.5), grasps(3));
+  b.put_evaluation(slow, slow_grasps);
+  c.put_evaluation(evaluation("e1", std::nextafter(0.5, 1.0)), grasps(3));  // one ulp of Q
+  EXPECT_EQ(a.results_digest(), b.results_digest());
+  EXPECT_NE(a.results_digest(), c.results_digest());
+}
+
+TEST(ResultsDb, MergeOfPartsEqualsTheWhole) {
+  const auto dir = test::temp_dir();
+  ResultsDb whole(dir / "whole.sqlite");
+  {
+    ResultsDb p1(dir / "p1.sqlite"), p2(dir / "p2.sqlite");
+    for (ResultsDb* db : {&whole, &p1, &p2}) db->put_experiment("x", "name: x\n", {"c1", "c2"});
+    for (ResultsDb* db : {&whole, &p1}) {
+      db->put_evaluation(evaluation("e1", 0.25), grasps(2));
+      db->put_cell(cell("c1", 0), {{"e1", {}}});
+    }
+    for (ResultsDb* db : {&whole, &p2}) {
+      db->put_evaluation(evaluation("e2", 0.75), grasps(4));
+      db->put_cell(cell("c2", 1), {{"e2", {}}});
+    }
+  }
+  ResultsDb merged(dir / "merged.sqlite");
+  merged.merge_from(dir / "p2.sqlite");
+  merged.merge_from(dir / "p1.sqlite");
+  merged.merge_from(dir / "p1.sqlite");  // twice: still no doubles
+  EXPECT_EQ(merged.results_digest(), whole.results_digest());
+  EXPECT_EQ(merged.grasps("e1").size(), 2u);
+  EXPECT_EQ(merged.experiment_cells("x").size(), 2u);
+}
+
+TEST(ResultsDb, ExportWritesOneRowPerEvaluationAndPerGrasp) {
+  const auto dir = test::temp_dir();
+  ResultsDb db(dir / "r.sqlite");
+  StoredEvaluation e = evaluation("e1", 0.5);
+  nlohmann::json interval = {{"value", 0.5}, {"low", 0.25}, {"high", 0.75}, {"n", 4}};
+  e.indices = {{"S", interval}, {"R", interval}, {"C", interval}, {"W", interval}, {"A", interval}, {"V", 1.0},
+               {"zeta", 1.0}, {"Q", 0.5},
+               {"outcomes", {{"success", 2}, {"missed", 1}, {"dropped", 1}, {"slipped", 0}, {"collision", 0},
+                             {"interference", 0}, {"unstable", 0}}}};
+  nlohmann::json pose = {{"position", {0, 0, 0}}, {"quaternion_wxyz", {1, 0, 0, 0}}};
+  std::vector<StoredGrasp> g;
+  for (int i = 0; i < 4; ++i)
+    g.push_back({0, i, "success",
+                 {{"index", i}, {"outcome", "success"}, {"end_reason", "held, \"fine\""}, {"X_GO_before", pose},
+                  {"X_GO_after", pose}, {"interference", 0.0}, {"slip_m", 0.0}, {"wrench_epsilon", 0.1},
+                  {"wrench_volume", 0.2}, {"sim_time_s", 1.0}, {"steps", 100}},
+                 1.0});
+  db.put_evaluation(e, g);
+  db.put_cell(cell("c1", 0), {{"e1", {{"cut_depth", 0.01}}}});
+  db.export_csv(dir / "csv");
+  auto lines = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::vector<std::string> v;
+    for (std::string l; std::getline(in, l);) v.push_back(l);
+    return v;
+  };
+  const auto ev = lines(dir / "csv/evaluations.csv"), gr = lines(dir / "csv/grasps.csv");
+  ASSERT_EQ(ev.size(), 2u);
+  ASSERT_EQ(gr.size(), 5u);
+  auto columns = [](const std::string& l) {
+    std::size_t n = 1;
+    bool quoted = false;
+    for (char c : l) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(columns(ev[1]), columns(ev[0]));
+  EXPECT_EQ(columns(gr[1]), columns(gr[0]));
+  EXPECT_NE(ev[1].find(",0.5,0.25,0.75,4,"), std::string::npos) << ev[1];
+  EXPECT_NE(gr[1].find("\"held, \"\"fine\"\"\""), std::string::npos) << gr[1];
+}
+
+TEST(ResultsDb, AFileThatIsNotAResultsDatabaseIsAnErrorNamingIt) {
+  const auto dir = test::temp_dir();
+  {
+    std::ofstream f(dir / "notes.sqlite");
+    f << "just text\n";
+  }
+  const std::string err = test::error_of([&] { ResultsDb db(dir / "notes.sqlite"); });
+  EXPECT_NE(err.find("notes.sqlite"), std::string::npos) << err;
+  EXPECT_NE(test::error_of([&] { ResultsDb db(dir / "missing.sqlite", true); }).find("no such results database"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace glab

@@ -1,0 +1,233 @@
+// The experiment runner against its promises: a second run simulates nothing, one changed design re-runs only its
+// cells, shards merged equal one run (for any thread count), a SIGKILLed run resumes to exactly the uninterrupted
+// results, a concurrent reader never sees half a cell, and the stored grasps recompute the stored indices.
+#include "runner/batch.hpp"
+
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "../test_support.hpp"
+#include "report/results_db.hpp"
+#include "runner/commands/evaluation_io.hpp"
+
+namespace glab {
+namespace {
+
+// Every kind of study, small: 9 evaluations of 3 grasps, a 3-grasp sweep.
+const char* const kSmall = R"(name: small
+grasps: 3
+weights: S=1,W=1
+stress_limit: 25e6
+objects:
+  cyl: {object: cylinder}
+tasks:
+  side: {task: side}
+designs:
+  flat: {}
+  cut: {set: {cut_depth: 0.01, cut_angle: 90}}
+studies:
+  - {kind: evaluate}
+  - {kind: slice, designs: [cut], param: cut_depth, from: 0.005, to: 0.015, steps: 2}
+  - {kind: sweep, designs: [flat], offsets: {x: [-0.01, 0.01, 0.01]}}
+  - {kind: optimize, designs: [flat], params: [cut_depth, cut_angle], seed_designs: 2, max_evaluations: 3}
+)";
+
+Experiment write_experiment(const std::filesystem::path& dir, const std::string& text) {
+  const auto path = dir / "small.yaml";
+  std::ofstream(path) << text;
+  return load_experiment(path);
+}
+
+BatchSummary run(const Experiment& e, const std::filesystem::path& out, int threads = 1, int shard = 0,
+                 int shards = 1) {
+  BatchOptions o;
+  o.out = out;
+  o.threads = threads;
+  o.shard_index = shard;
+  o.shard_count = shards;
+  o.progress = false;
+  return run_batch(e, o);
+}
+
+std::string digest(const std::filesystem::path& out) { return ResultsDb(results_path(out), true).results_digest(); }
+
+TEST(Batch, SecondRunSimulatesNothingAndKeepsTheNumbers) {
+  const auto dir = test::temp_dir();
+  const Experiment e = write_experiment(dir, kSmall);
+  const BatchSummary first = run(e, dir / "out");
+  EXPECT_EQ(first.cells, 5u);
+  EXPECT_EQ(first.cells_done, 5u);
+  EXPECT_EQ(first.cells_failed, 0u) << (first.failures.empty() ? "" : first.failures[0]);
+  EXPECT_GE(first.evaluations_simulated, 8u);
+  EXPECT_GT(first.grasps_simulated, 20u);
+  const std::string before = digest(dir / "out");
+  const BatchSummary second = run(e, dir / "out", 2);
+  EXPECT_EQ(second.cells_cached, 5u);
+  EXPECT_EQ(second.cells_done, 0u);
+  EXPECT_EQ(second.evaluations_simulated, 0u);
+  EXPECT_EQ(second.grasps_simulated, 0u);
+  EXPECT_EQ(digest(dir / "out"), before);
+}
+
+TEST(Batch, ChangingOneDesignRerunsOnlyItsCells) {
+  const auto dir = test::temp_dir();
+  run(write_experiment(dir, kSmall), dir / "out");
+  std::string changed = kSmall;
+  changed.replace(changed.find("cut_depth: 0.01,"), 16, "cut_depth: 0.012,");
+  const BatchSummary s = run(write_experiment(dir, changed), dir / "out");
+  // Only the cut design's evaluate cell is new; its slice sets cut_depth at every point, so it is unchanged in
+  // evaluations (the cell re-forms from stored ones) and nothing else moves.
+  EXPECT_EQ(s.evaluations_simulated, 1u);
+  EXPECT_EQ(s.cells_done, 2u);  // evaluate/cut, and slice/cut whose definition names the design
+  EXPECT_EQ(s.cells_cached, 3u);
+}
+
+TEST(Batch, ShardsMergedEqualOneRunForAnyThreadCount) {
+  const auto dir = test::temp_dir();
+  const Experiment e = write_experiment(dir, kSmall);
+  run(e, dir / "one", 2);
+  const BatchSummary a = run(e, dir / "s0", 1, 0, 2);
+  const BatchSummary b = run(e, dir / "s1", 2, 1, 2);
+  EXPECT_EQ(a.cells_in_shard + b.cells_in_shard, 5u);
+  EXPECT_EQ(a.cells_in_shard, 3u);  // ordinals 0, 2, 4
+  EXPECT_NE(digest(dir / "s0"), digest(dir / "one"));
+  ResultsDb merged(dir / "merged.sqlite");
+  merged.merge_from(results_path(dir / "s1"));
+  merged.merge_from(results_path(dir / "s0"));
+  EXPECT_EQ(merged.results_digest(), digest(dir / "one"));
+}
+
+// Every cell a reader can see is whole: each of its evaluations is there with all its grasps.
+void expect_whole_cells(const std::filesystem::path& db_path, std::size_t& cells_seen) {
+  const ResultsDb db(db_path, true);
+  cells_seen = 0;
+  for (const std::string& key : db.experiment_cells("small")) {
+    if (!db.cell(key)) continue;
+    ++cells_seen;
+    for (const CellEvaluation& ce : db.cell_evaluations(key)) {
+      const auto e = db.evaluation(ce.evaluation);
+      ASSERT_TRUE(e.has_value()) << "cell " << key << " without its evaluation " << ce.evaluation;
+      if (e->kind == "evaluation" && e->summary.value("valid", false)) {
+        const std::size_t expected = e->summary["sets"]["simulated"].get<std::size_t>() +
+                                     e->summary["sets"]["perturbed"].get<std::size_t>();
+        EXPECT_EQ(db.grasps(ce.evaluation).size(), expected);
+      }
+    }
+  }
+}
+
+TEST(Batch, KilledRunResumesToExactlyTheUninterruptedResults) {
+  const auto dir = test::temp_dir();
+  const Experiment e = write_experiment(dir, kSmall);
+  run(e, dir / "whole");
+  const auto db = results_path(dir / "killed");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execl(GRIPPERLAB_EXE, GRIPPERLAB_EXE, "run", (dir / "small.yaml").c_str(), "--out", (dir / "killed").c_str(),
+          "--threads", "1", "--no-report", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once it has stored some work but before it is done, reading the database all the while.
+  std::size_t cells_seen = 0, evaluations_seen = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(db)) {
+      try {
+        expect_whole_cells(db, cells_seen);
+        const ResultsDb reader(db, true);
+        evaluations_seen = 0;
+        for (const std::string& key : reader.experiment_cells("small"))
+          if (reader.cell(key)) evaluations_seen += reader.cell_evaluations(key).size();
+        if (cells_seen >= 1) break;
+      } catch (const InputError&) {
+        // the writer has not created the schema yet
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed; the test needs more work in it";
+  ASSERT_GE(cells_seen, 1u);
+  ASSERT_LT(cells_seen, 5u);
+  const BatchSummary resumed = run(e, dir / "killed");
+  EXPECT_EQ(resumed.cells_cached, cells_seen);  // what was whole at the kill is kept, not redone
+  EXPECT_EQ(resumed.cells_failed, 0u);
+  EXPECT_EQ(digest(dir / "killed"), digest(dir / "whole"));
+  expect_whole_cells(db, cells_seen);
+  EXPECT_EQ(cells_seen, 5u);
+}
+
+TEST(Batch, StoredGraspsRecomputeTheStoredIndices) {
+  const auto dir = test::temp_dir();
+  std::string text = kSmall;
+  text = text.substr(0, text.find("  - {kind: slice"));  // the evaluate study only
+  text.replace(text.find("grasps: 3"), 9, "grasps: 8");
+  run(write_experiment(dir, text), dir / "out", 2);
+  const ResultsDb db(results_path(dir / "out"), true);
+  std::size_t checked = 0;
+  for (const std::string& key : db.experiment_cells("small"))
+    for (const CellEvaluation& ce : db.cell_evaluations(key)) {
+      const auto e = db.evaluation(ce.evaluation);
+      ASSERT_TRUE(e.has_value());
+      IndexInputs in;
+      for (const StoredGrasp& g : db.grasps(ce.evaluation))
+        (g.round == 0 ? in.grasps : in.perturbed).push_back(record_from_json(g.record));
+      in.filtered_samples = e->indices["filtered_samples"];
+      in.friction = e->summary["friction"];
+      in.V = e->indices["V"];
+      in.zeta = e->indices["zeta"];
+      in.seed = e->summary["seed"];
+      in.alignment.seed = in.seed;
+      const Indices x = compute_indices(in, parse_weights("S=1,W=1", Weights{0, 0, 0, 0, 0, 0, 0}));
+      const Indices stored = indices_from_json(e->indices);
+      EXPECT_GT(x.outcomes.total(), 0u);
+      EXPECT_EQ(x.outcomes.success, stored.outcomes.success);
+      EXPECT_EQ(x.perturbed_outcomes.success, stored.perturbed_outcomes.success);
+      for (const auto& [a, b] : {std::pair{x.S, stored.S}, {x.R, stored.R}, {x.C, stored.C}, {x.W, stored.W},
+                                 {x.A, stored.A}}) {
+        EXPECT_EQ(a.n, b.n);
+        // Poses are stored as quaternions, so alignment may differ in the last bits; counts are exact.
+        EXPECT_NEAR(a.value, b.value, 1e-9);
+        EXPECT_NEAR(a.low, b.low, 1e-9);
+        EXPECT_NEAR(a.high, b.high, 1e-9);
+      }
+      EXPECT_NEAR(x.Q, stored.Q, 1e-9);
+      ++checked;
+    }
+  EXPECT_EQ(checked, 2u);
+}
+
+TEST(Batch, AFailingCellIsReportedAndTheOthersStillRun) {
+  const auto dir = test::temp_dir();
+  {
+    std::ofstream stl(dir / "open.stl");  // one triangle: not a closed surface
+    stl << "solid open\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n"
+           "endfacet\nendsolid open\n";
+  }
+  std::string text = kSmall;
+  text = text.substr(0, text.find("  - {kind: slice"));
+  text.replace(text.find("  cyl: {object: cylinder}"), 25, "  cyl: {object: cylinder}\n  sheet: {object: open.stl}");
+  const BatchSummary s = run(write_experiment(dir, text), dir / "out");
+  EXPECT_EQ(s.cells, 4u);
+  EXPECT_EQ(s.cells_done, 2u);
+  EXPECT_EQ(s.cells_failed, 2u);
+  ASSERT_FALSE(s.failures.empty());
+  EXPECT_NE(s.failures[0].find("evaluate/sheet/side/flat: "), std::string::npos) << s.failures[0];
+  EXPECT_NE(s.failures[0].find("open.stl"), std::string::npos) << s.failures[0];
+}
+
+}  // namespace
+}  // namespace glab
