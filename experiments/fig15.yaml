@@ -2,6 +2,7 @@
 # per point, every weight 1:
 #   a  Q(length)    rotorcap from the top     b  Q(cut_depth)  rotorcap from the side
 #   c  Q(length)    rotorcap from the side    d  Q(depth)      rotorcap from the top
+# Lengths start at 30 mm: the TCP sits 25 mm from the tip, so a shorter finger is invalid.
 name: fig15
 seed: 1
 grasps: 500
@@ -16,7 +17,7 @@ designs:
   a-standard: {file: designs/a-standard.yaml}
   cut-90: {file: designs/a-standard.yaml, set: {cut_angle: 90}}   # a cutout's angle, for the cut-depth slice
 studies:
-  - {name: fig15a, kind: slice, tasks: [top], designs: [a-standard], param: length, from: 0.02, to: 0.2, steps: 10}
-  - {name: fig15b, kind: slice, tasks: [side], designs: [cut-90], param: cut_depth, from: 0, to: 0.025, steps: 11}
-  - {name: fig15c, kind: slice, tasks: [side], designs: [a-standard], param: length, from: 0.02, to: 0.2, steps: 10}
+  - {name: fig15a, kind: slice, tasks: [top], designs: [a-standard], param: length, from: 0.03, to: 0.2, steps: 18}
+  - {name: fig15b, kind: slice, tasks: [side], designs: [cut-90], param: cut_depth, from: 0, to: 0.024, steps: 13}
+  - {name: fig15c, kind: slice, tasks: [side], designs: [a-standard], param: length, from: 0.03, to: 0.2, steps: 18}
   - {name: fig15d, kind: slice, tasks: [top], designs: [a-standard], param: depth, from: 0.005, to: 0.025, steps: 9}
