@@ -2,7 +2,7 @@
 # GripperLab set-up on Debian 12: installs the Debian packages it needs (a no-op when they are present), builds, and
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
-#   ./setup.sh test         install (plus slurm-wlm and munge for the cluster test), build, run the whole test suite
+#   ./setup.sh test         install (plus slurm-wlm, munge, chromium for two tests), build, run the whole test suite
 #                           in Release and again under ASan + UBSan
 #   ./setup.sh install      the packages only
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
@@ -17,7 +17,8 @@ PACKAGES=(
   libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libcgal-dev libsqlite3-dev
   libgtest-dev
 )
-TEST_PACKAGES=(slurm-wlm munge)  # the one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh
+# The one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh, and the browser of the report test.
+TEST_PACKAGES=(slurm-wlm munge chromium)
 JOBS=$(nproc 2>/dev/null || echo 2)
 WERROR=OFF
 [[ "${CI:-}" == "true" ]] && WERROR=ON

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <charconv>
+#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -26,6 +27,7 @@ CREATE TABLE IF NOT EXISTS cells(key TEXT PRIMARY KEY, experiment TEXT NOT NULL,
   definition TEXT NOT NULL, result TEXT NOT NULL, seconds REAL NOT NULL);
 CREATE TABLE IF NOT EXISTS cell_evaluations(cell TEXT NOT NULL, position INTEGER NOT NULL, evaluation TEXT NOT NULL,
   label TEXT NOT NULL, PRIMARY KEY(cell, position));
+CREATE TABLE IF NOT EXISTS meshes(key TEXT PRIMARY KEY, vertices BLOB NOT NULL, faces BLOB NOT NULL);
 CREATE TABLE IF NOT EXISTS runs(id INTEGER PRIMARY KEY AUTOINCREMENT, info TEXT NOT NULL);
 )sql";
 
@@ -52,6 +54,14 @@ class Statement {
     return *this;
   }
   Statement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
+  Statement& bind_blob(int i, const void* data, std::size_t bytes) {
+    sqlite3_bind_blob(s_, i, data, static_cast<int>(bytes), SQLITE_TRANSIENT);
+    return *this;
+  }
+  std::string blob(int c) const {
+    const auto* p = static_cast<const char*>(sqlite3_column_blob(s_, c));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c))) : std::string();
+  }
   bool step() {
     const int rc = sqlite3_step(s_);
     if (rc == SQLITE_ROW) return true;
@@ -309,6 +319,34 @@ std::vector<CellEvaluation> ResultsDb::cell_evaluations(const std::string& cell_
   return v;
 }
 
+std::string ResultsDb::put_mesh(const TriangleMesh& m) {
+  const std::size_t vbytes = m.vertices.size() * sizeof(Eigen::Vector3d), fbytes = m.faces.size() * sizeof(m.faces[0]);
+  std::string all(reinterpret_cast<const char*>(m.vertices.data()), vbytes);
+  all.append(reinterpret_cast<const char*>(m.faces.data()), fbytes);
+  const std::string key = content_hash(all);
+  Statement(db_, "INSERT OR IGNORE INTO meshes(key, vertices, faces) VALUES(?, ?, ?)")
+      .bind(1, key)
+      .bind_blob(2, m.vertices.data(), vbytes)
+      .bind_blob(3, m.faces.data(), fbytes)
+      .run();
+  return key;
+}
+
+std::optional<TriangleMesh> ResultsDb::mesh(const std::string& key) const {
+  Statement s(db_, "SELECT vertices, faces FROM meshes WHERE key = ?");
+  s.bind(1, key);
+  if (!s.step()) return std::nullopt;
+  const std::string v = s.blob(0), f = s.blob(1);
+  TriangleMesh m;
+  m.vertices.resize(v.size() / sizeof(Eigen::Vector3d));
+  m.faces.resize(f.size() / sizeof(m.faces[0]));
+  std::memcpy(static_cast<void*>(m.vertices.data()), v.data(), m.vertices.size() * sizeof(Eigen::Vector3d));
+  std::memcpy(m.faces.data(), f.data(), m.faces.size() * sizeof(m.faces[0]));
+  for (const auto& face : m.faces)
+    for (int i : face) GLAB_ASSERT(i >= 0 && static_cast<std::size_t>(i) < m.vertices.size());
+  return m;
+}
+
 std::int64_t ResultsDb::begin_run(const nlohmann::json& run) {
   Statement(db_, "INSERT INTO runs(info) VALUES(?)").bind(1, run.dump()).run();
   return sqlite3_last_insert_rowid(db_);
@@ -350,7 +388,7 @@ void ResultsDb::merge_from(const std::filesystem::path& other) {
   try {
     Transaction t(db_);
     exec("INSERT OR REPLACE INTO main.experiments SELECT * FROM src.experiments");
-    for (const char* table : {"designs", "evaluations", "grasps", "cells", "cell_evaluations"})
+    for (const char* table : {"designs", "evaluations", "grasps", "cells", "cell_evaluations", "meshes"})
       exec(("INSERT OR IGNORE INTO main." + std::string(table) + " SELECT * FROM src." + table).c_str());
     exec("INSERT INTO main.runs(info) SELECT info FROM src.runs ORDER BY id");
     t.commit();

@@ -8,6 +8,7 @@
 //   grasps            per evaluation: round (0 targets, 1 perturbed, 2 swept), position, outcome, record, wall_ms
 //   cells             key -> experiment, ordinal, kind, object, task, design, definition, result
 //   cell_evaluations  the evaluations of a cell, in order, with their labels (slice point, trial number, ...)
+//   meshes            key (content hash) -> a triangle mesh (object, neighbours, fingers) for the report's pictures
 //   runs              one row per `gripperlab run` (start, end, shard, threads, version); not part of the results
 //
 // Crash safety: WAL journal; an evaluation (its row and all its grasps) and a cell are each one transaction, so a
@@ -21,6 +22,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "geometry/mesh.hpp"
 
 struct sqlite3;
 
@@ -81,6 +84,10 @@ class ResultsDb {
   std::optional<StoredCell> cell(const std::string& key) const;
   void put_cell(const StoredCell& c, const std::vector<CellEvaluation>& evaluations);  // one transaction
   std::vector<CellEvaluation> cell_evaluations(const std::string& cell_key) const;
+
+  // Stores a mesh under its content hash (returned); the same mesh twice is stored once.
+  std::string put_mesh(const TriangleMesh& mesh);
+  std::optional<TriangleMesh> mesh(const std::string& key) const;
 
   std::int64_t begin_run(const nlohmann::json& run);
   void finish_run(std::int64_t id, const nlohmann::json& run);

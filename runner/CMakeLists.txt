@@ -25,5 +25,8 @@ target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(runner PUBLIC geometry sim report nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp CLI11::CLI11 NLopt::nlopt gripperlab_warnings)
 
+# The version printed by --version and stored with every run.
+target_compile_definitions(runner PRIVATE GRIPPERLAB_VERSION="${PROJECT_VERSION}")
+
 add_executable(gripperlab main.cpp)
 target_link_libraries(gripperlab PRIVATE runner gripperlab_warnings)

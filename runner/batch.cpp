@@ -186,6 +186,35 @@ class CellRunner {
 
   const LoadedContext& context() const { return ctx_; }
 
+  // What the report draws: the scene's boxes and meshes (stored in the database's meshes table) and the gripper.
+  json scene_geometry() {
+    const Scene& sc = ctx_.scene;
+    auto box = [](const FixedBox& b) { return json{{"size", {b.size.x(), b.size.y(), b.size.z()}}, {"X_WB", pose_to_json(b.X_WB)}}; };
+    json j = {{"name", sc.name}, {"table", box(sc.table)}};
+    j["target"] = {{"name", sc.target.name}, {"mesh", db_.put_mesh(*sc.target.mesh)}, {"X_WO", pose_to_json(sc.target.X_WO)}};
+    j["neighbours"] = json::array();
+    for (const SceneObject& n : sc.neighbours)
+      j["neighbours"].push_back({{"name", n.name}, {"mesh", db_.put_mesh(*n.mesh)}, {"X_WO", pose_to_json(n.X_WO)}});
+    j["obstacles"] = json::array();
+    for (const FixedBox& o : sc.obstacles) j["obstacles"].push_back(box(o));
+    j["nominal_X_OG"] = pose_to_json(ctx_.nominal_X_OG);
+    return j;
+  }
+  // The design's finger pair, fully open, in the gripper frame, with the base box: for pictures of the design.
+  json fingers(const FingerDesign& d) {
+    try {
+      Gripper g = ctx_.gripper;
+      if (!cell_.design->molded) g.design = d;
+      const double opening = g.design.max_opening();
+      const FingerPair pair = g.finger_pair(opening);
+      const Eigen::Vector3d& b = g.base.size;
+      return {{"opening", opening}, {"right_G", db_.put_mesh(pair.right_G())}, {"left_G", db_.put_mesh(pair.left_G())},
+              {"base_size", {b.x(), b.y(), b.z()}}, {"X_GBase", pose_to_json(g.X_GBase())}};
+    } catch (const InputError&) {
+      return json();  // an invalid design has no geometry to draw
+    }
+  }
+
   std::string evaluation_key(const FingerDesign& d, const char* kind) const {
     const json j = {{"kind", kind},
                     {"context", context_},
@@ -252,6 +281,7 @@ class CellRunner {
       json r = record_to_json(e.records[i]);
       r.erase("wall_ms");
       r["index"] = e.targets[i].index;
+      r["X_OG"] = pose_to_json(e.targets[i].X_OG);
       grasps.push_back({0, static_cast<int>(i), outcome_name(e.records[i].outcome), r, e.records[i].wall_ms});
     }
     for (std::size_t i = 0; i < e.perturbed.size(); ++i) {
@@ -344,7 +374,8 @@ class CellRunner {
       return j;
     };
     return {{"evaluations", r.trials.size()}, {"start", trial(r.best_seed)}, {"best", trial(r.best)},
-            {"improvement", r.best.Q - r.best_seed.Q}};
+            {"improvement", r.best.Q - r.best_seed.Q}, {"start_fingers", fingers(r.best_seed.design)},
+            {"best_fingers", fingers(r.best.design)}};
   }
 
  private:
@@ -377,7 +408,8 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
   sc.task = c.task->name;
   sc.design = c.design->name;
   sc.definition = {{"study", study_json(*c.study)}, {"context", context},
-                   {"design", design_to_json(runner.context().gripper.design)}};
+                   {"design", design_to_json(runner.context().gripper.design)}, {"scene", runner.scene_geometry()},
+                   {"fingers", runner.fingers(runner.context().gripper.design)}};
   std::vector<CellEvaluation> evaluations;
   const StudyDef& s = *c.study;
   if (s.kind == "evaluate") {
@@ -456,7 +488,8 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
   const int threads = o.threads >= 0 ? o.threads : e.threads;
   const std::string shard = std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
   json run = {{"experiment", e.name}, {"source", e.source.string()}, {"shard", shard},
-              {"threads", resolve_threads(threads)}, {"simulation", kSimulationVersion}};
+              {"threads", resolve_threads(threads)}, {"simulation", kSimulationVersion},
+              {"gripperlab", GRIPPERLAB_VERSION}};
   const std::int64_t run_id = db.begin_run(run);
 
   BatchSummary summary;

@@ -29,7 +29,7 @@ int run_cli(int argc, char** argv) {
   CLI::App app{"GripperLab: designs parallel-jaw gripper fingers for an object and task by simulating grasps."};
   app.name("gripperlab");
   app.require_subcommand(1);
-  app.set_version_flag("--version", "gripperlab 0.1.0");
+  app.set_version_flag("--version", "gripperlab " GRIPPERLAB_VERSION);
   add_finger_command(app);
   add_mesh_info_command(app);
   add_plan_command(app);

@@ -44,7 +44,10 @@ gripperlab_test(sim_tests
 
 set(GRIPPERLAB_TEST_LIBS report)
 gripperlab_test(report_tests
-  report/results_db_test.cpp)
+  report/results_db_test.cpp
+  report/snapshot_test.cpp
+  report/svg_chart_test.cpp
+  report/compare_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
@@ -67,3 +70,9 @@ add_test(NAME Slurm.ArrayOfShardsThenMergeEqualsOneRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:gripperlab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ArrayOfShardsThenMergeEqualsOneRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                      RUN_SERIAL TRUE)
+
+# End to end: the quickstart's report in headless Chromium (tests/report/report_browser_test.sh): every image
+# loads, nothing on the console, a screenshot that is not blank. Skipped (exit 77) without the chromium package.
+add_test(NAME Report.QuickstartOpensInHeadlessChromium
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh $<TARGET_FILE:gripperlab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Report.QuickstartOpensInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)

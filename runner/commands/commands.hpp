@@ -21,7 +21,7 @@ void add_evaluate_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_slice_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
-// run, export, merge, report; `exit_code` receives run's status (1 when a cell failed).
+// run, export, merge, report, compare; `exit_code` receives run's status (1 when a cell failed).
 void add_run_commands(CLI::App& app, int& exit_code);
 
 // --design FILE and --set NAME=VALUE, shared by every command that takes a finger design.

@@ -1,11 +1,14 @@
-// gripperlab run | export | merge | report: experiment batches and their results database.
+// gripperlab run | export | merge | report | compare: experiment batches and their results database.
+#include <array>
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <iostream>
 
 #include "geometry/errors.hpp"
 #include "report/results_db.hpp"
-#include "report/summary_report.hpp"
+#include "report/compare.hpp"
+#include "report/html_report.hpp"
 #include "runner/batch.hpp"
 #include "runner/commands/commands.hpp"
 
@@ -53,7 +56,7 @@ int run(const RunArgs& args) {
   if (!args.no_report) {
     const ResultsDb db(results_path(o.out), true);
     const std::filesystem::path report = o.out / "report.html";
-    write_summary_report(db, e.name, report);
+    write_report(db, e.name, report);
     std::printf("report  %s\n", report.string().c_str());
   }
   return s.cells_failed ? 1 : 0;
@@ -110,6 +113,25 @@ void add_run_commands(CLI::App& app, int& exit_code) {
     std::printf("merged %zu databases into %s\n", merge_in->size(), out.string().c_str());
   });
 
+  auto cmp = std::make_shared<std::array<std::string, 4>>();  // old, new, experiment, html out
+  CLI::App* cp = app.add_subcommand("compare", "What changed between two runs: indices that moved beyond their "
+                                               "intervals first");
+  cp->add_option("old", (*cmp)[0], "The older results.sqlite, or its output folder")->required();
+  cp->add_option("new", (*cmp)[1], "The newer one")->required();
+  cp->add_option("--experiment", (*cmp)[2], "The experiment, when the new database holds several");
+  cp->add_option("--out", (*cmp)[3], "Also write the comparison as HTML");
+  cp->callback([cmp] {
+    const ResultsDb a(database_of((*cmp)[0]), true), b(database_of((*cmp)[1]), true);
+    const Comparison c = compare_results(a, b, (*cmp)[2]);
+    std::printf("%s", comparison_text(c).c_str());
+    if (!(*cmp)[3].empty()) {
+      std::ofstream file((*cmp)[3]);
+      if (!file) throw InputError((*cmp)[3] + ": cannot open for writing");
+      file << comparison_html(c, (*cmp)[0], (*cmp)[1]);
+      std::printf("wrote %s\n", (*cmp)[3].c_str());
+    }
+  });
+
   auto report_db = std::make_shared<std::string>();
   auto report_out = std::make_shared<std::string>();
   auto report_experiment = std::make_shared<std::string>();
@@ -122,7 +144,7 @@ void add_run_commands(CLI::App& app, int& exit_code) {
     const ResultsDb db(path, true);
     const std::string name = report_experiment->empty() ? only_experiment(db) : *report_experiment;
     const std::filesystem::path out = report_out->empty() ? path.parent_path() / "report.html" : std::filesystem::path(*report_out);
-    write_summary_report(db, name, out);
+    write_report(db, name, out);
     std::printf("wrote %s\n", out.string().c_str());
   });
 }

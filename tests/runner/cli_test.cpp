@@ -251,6 +251,12 @@ TEST(Cli, RunWritesTheDatabaseAndReportAndExportsThem) {
   // Not a terminal: one plain line per cell on stderr, no carriage returns.
   EXPECT_NE(r.err.find("[2/2] evaluate/cyl/side/cut: Q "), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  // The report draws from the database only: regenerating it gives the same file.
+  const CommandResult regenerated = run_gripperlab("report " + out + " --out " + (dir / "again.html").string());
+  ASSERT_EQ(regenerated.status, 0) << regenerated.err;
+  std::ifstream again_html(dir / "again.html");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(again_html), {}), html);
+  EXPECT_NE(html.find("<img src=\"data:image/png;base64,"), std::string::npos);
   const CommandResult again = run_gripperlab("run " + exp + " --out " + out + " --no-report");
   EXPECT_NE(again.out.find("0 run, 2 already in the database"), std::string::npos) << again.out;
   const CommandResult csv = run_gripperlab("export " + out + " --csv " + (dir / "csv").string());

@@ -1,0 +1,371 @@
+#include "report/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "geometry/errors.hpp"
+#include "report/report_pictures.hpp"
+#include "report/svg_chart.hpp"
+
+namespace glab {
+namespace {
+
+using nlohmann::json;
+
+const char* const kIndexNames[] = {"S", "R", "C", "W", "A", "V", "zeta"};
+const char* const kPalette[] = {"#d43c33", "#3b7dd8", "#e8a51c", "#2e9e44", "#8e44ad", "#16a085", "#7f8c8d", "#c0392b"};
+
+std::string fixed(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+double index_value(const json& x, const std::string& k) {
+  return x[k].is_object() ? x[k]["value"].get<double>() : x[k].get<double>();
+}
+
+const char* const kStyle = R"css(
+body{font-family:system-ui,sans-serif;margin:2em auto;max-width:76em;padding:0 1em;color:#222;line-height:1.4}
+table{border-collapse:collapse;margin:1em 0;font-size:90%}th,td{border-bottom:1px solid #ddd;padding:.3em .6em;text-align:right}
+th:first-child,td:first-child,td.l{text-align:left}small{color:#777}h1{font-size:150%}h2{margin-top:2em;border-bottom:2px solid #eee}
+code{background:#f4f4f4;padding:0 .2em}.grid{display:flex;flex-wrap:wrap;gap:1em}.grid figure{margin:0;flex:1 1 22em;max-width:34em}
+figure img,figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{font-size:85%;color:#555}
+@media print{body{margin:0;max-width:none}.grid figure{break-inside:avoid}}
+)css";
+
+// After load, says how many embedded images decoded (the browser test reads it).
+const char* const kImageCheck = R"js(<script>
+window.addEventListener('load', function () {
+  var imgs = document.images, ok = 0;
+  for (var i = 0; i < imgs.length; ++i) if (imgs[i].complete && imgs[i].naturalWidth > 0) ++ok;
+  var p = document.getElementById('image-check');
+  p.textContent = 'images loaded: ' + ok + ' of ' + imgs.length;
+  p.setAttribute('data-loaded', ok); p.setAttribute('data-total', imgs.length);
+});
+</script>)js";
+
+std::string figure(const std::string& content, const std::string& caption) {
+  return "<figure>" + content + "<figcaption>" + caption + "</figcaption></figure>";
+}
+std::string img(const std::string& uri, const std::string& alt) {
+  return uri.empty() ? "" : "<img src=\"" + uri + "\" alt=\"" + html_escape(alt) + "\">";
+}
+
+std::string interval_cell(const json& i) {
+  return "<td title=\"95% interval, n=" + std::to_string(i["n"].get<long long>()) + "\">" + fixed(i["value"]) +
+         " <small>[" + fixed(i["low"]) + ", " + fixed(i["high"]) + "]</small></td>";
+}
+
+struct CellData {
+  StoredCell cell;
+  std::vector<CellEvaluation> links;
+  std::vector<StoredEvaluation> evaluations;  // aligned with links
+};
+
+std::string evaluation_row(const std::string& name, const CellEvaluation& ce, const StoredEvaluation& e) {
+  std::string label;
+  for (const auto& [k, v] : ce.label.items())
+    if (k != "valid" && k != "x" && k != "accepted" && k != "invalid_reason" && k != "Q") label += html_escape(k) + "=" + html_escape(v.dump()) + " ";
+  std::string row = "<tr><td class=l>" + name + "</td><td class=l>" + label + "</td>";
+  if (!e.summary.value("valid", true))
+    return row + "<td colspan=10 class=l>invalid design: " + html_escape(e.summary.value("reason", std::string())) +
+           "</td></tr>";
+  const json& x = e.indices;
+  for (const char* k : {"S", "R", "C", "W", "A"}) row += interval_cell(x[k]);
+  row += "<td>" + fixed(x["V"]) + "</td><td>" + fixed(x["zeta"]) + "</td><td><b>" + fixed(x["Q"], 4) + "</b></td>";
+  const auto& o = x["outcomes"];
+  auto n = [&](const char* k) { return std::to_string(o[k].get<int>()); };
+  return row + "<td class=l><small>" + n("success") + " ok, " + n("interference") + " interf., " +
+         std::to_string(o["dropped"].get<int>() + o["slipped"].get<int>()) + " lost, " + n("missed") + " missed, " +
+         n("collision") + " coll., " + n("unstable") + " unst.</small></td><td>" + fixed(e.seconds, 1) + "</td></tr>";
+}
+
+std::string radar_section(const std::vector<const CellData*>& evaluates) {
+  // Per object: one radar per design, one polygon per task; each index relative to the best design in that task.
+  std::map<std::string, std::vector<const CellData*>> by_object;
+  for (const CellData* c : evaluates) by_object[c->cell.object].push_back(c);
+  std::string out;
+  for (const auto& [object, cells] : by_object) {
+    std::vector<std::string> tasks, designs;
+    for (const CellData* c : cells) {
+      if (std::find(tasks.begin(), tasks.end(), c->cell.task) == tasks.end()) tasks.push_back(c->cell.task);
+      if (std::find(designs.begin(), designs.end(), c->cell.design) == designs.end()) designs.push_back(c->cell.design);
+    }
+    std::map<std::pair<std::string, std::string>, const json*> x;  // (design, task) -> indices
+    for (const CellData* c : cells)
+      if (!c->evaluations.empty() && c->evaluations[0].summary.value("valid", true))
+        x[{c->cell.design, c->cell.task}] = &c->evaluations[0].indices;
+    std::string figs;
+    for (const std::string& d : designs) {
+      RadarChart chart;
+      chart.title = d + " on " + object;
+      for (const char* k : kIndexNames) chart.axes.push_back(std::string(k) == "zeta" ? "ζ" : k);
+      for (std::size_t t = 0; t < tasks.size(); ++t) {
+        Series s;
+        s.name = tasks[t];
+        s.color = kPalette[t % 8];
+        for (const char* k : kIndexNames) {
+          double best = 0;
+          for (const std::string& other : designs)
+            if (auto it = x.find({other, tasks[t]}); it != x.end()) best = std::max(best, index_value(*it->second, k));
+          const auto it = x.find({d, tasks[t]});
+          s.y.push_back(it == x.end() ? NAN : best > 0 ? index_value(*it->second, k) / best : 0.0);
+        }
+        chart.series.push_back(s);
+      }
+      figs += figure(svg_radar_chart(chart), "Indices of " + html_escape(d) + " relative to the best design per task "
+                                             "(1 = best), tasks overlaid.");
+    }
+    out += "<div class=grid>" + figs + "</div>";
+  }
+  return out;
+}
+
+std::string slice_section(const CellData& c) {
+  const json axes = c.cell.definition["study"]["axes"];
+  const std::string p1 = axes[0]["param"];
+  if (axes.size() == 1) {
+    LineChart chart;
+    chart.title = c.cell.study + ": " + c.cell.object + ", " + c.cell.task + ", " + c.cell.design;
+    chart.x_label = p1 + (p1.find("angle") != std::string::npos || p1.find("tilt") != std::string::npos ? " (deg)"
+                          : p1 == "force" ? " (N)" : p1 == "chamfer_depth" ? " (ratio)" : " (m)");
+    chart.y_label = "index";
+    std::size_t colour = 0;
+    for (const char* k : {"S", "R", "C", "W", "A", "V", "zeta", "Q"}) {
+      Series s;
+      s.name = std::string(k) == "zeta" ? "ζ" : k;
+      s.color = std::string(k) == "Q" ? "#000000" : kPalette[colour++ % 8];
+      const bool with_interval = std::string(k).size() == 1 && std::string("SRCWA").find(k) != std::string::npos;
+      for (std::size_t i = 0; i < c.links.size(); ++i) {
+        const StoredEvaluation& e = c.evaluations[i];
+        s.x.push_back(c.links[i].label[p1].get<double>());
+        const bool valid = e.summary.value("valid", true);
+        s.y.push_back(valid ? index_value(e.indices, k) : NAN);
+        if (with_interval) {
+          s.low.push_back(valid ? e.indices[k]["low"].get<double>() : NAN);
+          s.high.push_back(valid ? e.indices[k]["high"].get<double>() : NAN);
+        }
+      }
+      chart.series.push_back(s);
+    }
+    return "<div class=grid>" + figure(svg_line_chart(chart), "Every index and Q along " + html_escape(p1) +
+                                                                  ", with 95 % intervals (bars); gaps are invalid designs.") +
+           "</div>";
+  }
+  const std::string p2 = axes[1]["param"];
+  std::vector<double> xs, ys;
+  for (const CellEvaluation& l : c.links) {
+    const double a = l.label[p1], b = l.label[p2];
+    if (std::find(xs.begin(), xs.end(), a) == xs.end()) xs.push_back(a);
+    if (std::find(ys.begin(), ys.end(), b) == ys.end()) ys.push_back(b);
+  }
+  std::string figs;
+  for (const char* k : {"Q", "A"}) {
+    Heatmap m;
+    m.title = std::string(k) + ": " + c.cell.object + ", " + c.cell.task + ", " + c.cell.design;
+    m.x_label = p1;
+    m.y_label = p2;
+    m.value_label = k;
+    m.x = xs;
+    m.y = ys;
+    m.z.assign(ys.size(), std::vector<double>(xs.size(), NAN));
+    for (std::size_t i = 0; i < c.links.size(); ++i) {
+      const auto cx = std::find(xs.begin(), xs.end(), c.links[i].label[p1].get<double>()) - xs.begin();
+      const auto cy = std::find(ys.begin(), ys.end(), c.links[i].label[p2].get<double>()) - ys.begin();
+      if (c.evaluations[i].summary.value("valid", true))
+        m.z[static_cast<std::size_t>(cy)][static_cast<std::size_t>(cx)] = index_value(c.evaluations[i].indices, k);
+    }
+    figs += figure(svg_heatmap(m), std::string(k) + " over " + html_escape(p1) + " × " + html_escape(p2) + ".");
+  }
+  return "<div class=grid>" + figs + "</div>";
+}
+
+std::string sweep_section(const CellData& c, const ResultsDb& db) {
+  if (c.evaluations.empty()) return "";
+  const StoredEvaluation& e = c.evaluations[0];
+  const json offsets = e.summary["offsets"];
+  ClassMap m;
+  m.title = c.cell.design + ": " + c.cell.object + ", " + c.cell.task;
+  auto label = [](const json& a) {
+    const std::string n = a["axis"];
+    return n + (n == "roll" || n == "yaw" ? " offset (deg)" : " offset (m)");
+  };
+  m.x_label = label(offsets[0]);
+  m.y_label = offsets.size() > 1 ? label(offsets[1]) : "";
+  const std::vector<StoredGrasp> grasps = db.grasps(e.key);
+  for (const StoredGrasp& g : grasps) {
+    const json& o = g.record["offset"];
+    if (o.empty()) continue;
+    const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
+    if (std::find(m.x.begin(), m.x.end(), a) == m.x.end()) m.x.push_back(a);
+    if (std::find(m.y.begin(), m.y.end(), b) == m.y.end()) m.y.push_back(b);
+  }
+  std::sort(m.x.begin(), m.x.end());
+  std::sort(m.y.begin(), m.y.end());
+  m.cls.assign(m.y.size(), std::vector<std::string>(m.x.size()));
+  for (const StoredGrasp& g : grasps) {
+    const json& o = g.record["offset"];
+    if (o.empty()) continue;
+    const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
+    const auto cx = std::find(m.x.begin(), m.x.end(), a) - m.x.begin(), cy = std::find(m.y.begin(), m.y.end(), b) - m.y.begin();
+    m.cls[static_cast<std::size_t>(cy)][static_cast<std::size_t>(cx)] = g.record.value("class", g.outcome);
+  }
+  std::string shares;
+  for (const auto& [k, v] : e.indices["classes"].items())
+    shares += html_escape(k) + " " + fixed(100 * v["share"].get<double>(), 1) + " %, ";
+  return figure(svg_class_map(m), "Success space: " + shares + "nominal grasp " +
+                                      html_escape(e.indices["nominal"]["class"].get<std::string>()) + ".");
+}
+
+std::string optimize_section(const CellData& c, Pictures& pictures) {
+  LineChart chart;
+  chart.title = "Optimisation: " + c.cell.object + ", " + c.cell.task + ", from " + c.cell.design;
+  chart.x_label = "evaluation";
+  chart.y_label = "Q";
+  chart.y_max = NAN;
+  Series q{"Q", "#3b7dd8", {}, {}, {}, {}}, best{"best so far", "#000000", {}, {}, {}, {}};
+  double b = 0;
+  for (const CellEvaluation& l : c.links) {
+    const double v = l.label.value("Q", 0.0);
+    b = std::max(b, v);
+    q.x.push_back(l.label.value("number", 0));
+    q.y.push_back(v);
+    best.x.push_back(l.label.value("number", 0));
+    best.y.push_back(b);
+  }
+  chart.series = {q, best};
+  const json& r = c.cell.result;
+  std::string out = "<div class=grid>" + figure(svg_line_chart(chart), "Q of every evaluation (seeds first) and the best so far.");
+  for (const char* which : {"start", "best"}) {
+    const json& t = r[which];
+    std::string params;
+    for (const json& pj : c.cell.definition["study"]["params"]) {
+      const std::string p = pj;
+      params += p + " " + short_number(t["design"][p]) + ", ";
+    }
+    out += figure(img(pictures.fingers(r.value(std::string(which) + "_fingers", json())), which),
+                  std::string(which == std::string("start") ? "Before" : "After") + " (evaluation " +
+                      std::to_string(t["number"].get<int>()) + "): " + html_escape(params) + "Q " + fixed(t["Q"], 4));
+  }
+  return out + "</div>";
+}
+
+}  // namespace
+
+std::string html_escape(const std::string& text) { return xml_escape(text); }
+
+void write_report(const ResultsDb& db, const std::string& experiment, const std::filesystem::path& out,
+                  const ReportOptions& options) {
+  const std::vector<std::string> keys = db.experiment_cells(experiment);
+  if (keys.empty()) throw InputError(db.path().string() + ": no experiment '" + experiment + "' in the database");
+  std::vector<CellData> cells;
+  for (const std::string& key : keys) {
+    auto cell = db.cell(key);
+    if (!cell) continue;
+    CellData d{*cell, db.cell_evaluations(key), {}};
+    for (const CellEvaluation& l : d.links) {
+      auto e = db.evaluation(l.evaluation);
+      if (!e) throw InputError(db.path().string() + ": cell " + key + " names evaluation " + l.evaluation + ", which is missing");
+      d.evaluations.push_back(std::move(*e));
+    }
+    cells.push_back(std::move(d));
+  }
+  Pictures pictures(db, options.snapshot_width, options.snapshot_height);
+  std::string h = "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
+                  "content=\"width=device-width\"><title>GripperLab: " + html_escape(experiment) +
+                  "</title><style>" + kStyle + "</style></head><body>";
+  h += "<h1>GripperLab experiment <code>" + html_escape(experiment) + "</code></h1>";
+  h += "<p>" + std::to_string(cells.size()) + " of " + std::to_string(keys.size()) + " cells complete" +
+       (cells.size() < keys.size() ? " (the rest have not run yet, or ran in shards not merged in)" : "") +
+       ". <small id=\"image-check\">images: not checked</small></p>";
+
+  // Scenes and designs, once each.
+  std::string scenes, designs;
+  std::set<std::string> seen_scenes, seen_designs;
+  for (const CellData& c : cells) {
+    const json& def = c.cell.definition;
+    if (seen_scenes.insert(c.cell.object + "/" + c.cell.task).second && def.contains("scene"))
+      scenes += figure(img(pictures.scene(def["scene"]), "scene"), "Task <b>" + html_escape(c.cell.task) + "</b>, object " +
+                                                                     html_escape(c.cell.object) + ", scene " +
+                                                                     html_escape(def["scene"].value("name", std::string())));
+    if (seen_designs.insert(c.cell.design).second && def.contains("fingers")) {
+      std::string params;
+      for (const auto& [k, v] : def["design"].items())
+        if (k != "name" && v.is_number() && v.get<double>() != 0) params += k + " " + short_number(v) + ", ";
+      designs += figure(img(pictures.fingers(def["fingers"]), c.cell.design), "<b>" + html_escape(c.cell.design) +
+                                                                                 "</b>: " + html_escape(params));
+    }
+  }
+  if (!scenes.empty()) h += "<h2>Scenes</h2><div class=grid>" + scenes + "</div>";
+  if (!designs.empty()) h += "<h2>Finger designs</h2><div class=grid>" + designs + "</div>";
+
+  std::string rows;
+  std::vector<const CellData*> evaluates;
+  for (const CellData& c : cells) {
+    if (c.cell.kind == "evaluate") evaluates.push_back(&c);
+    if (c.cell.kind == "sweep") continue;
+    const std::string name = html_escape(c.cell.study + " / " + c.cell.object + " / " + c.cell.task + " / " + c.cell.design);
+    for (std::size_t i = 0; i < c.links.size(); ++i) rows += evaluation_row(name, c.links[i], c.evaluations[i]);
+  }
+  if (!rows.empty())
+    h += "<h2>Quality indices</h2><table><tr><th>cell (study / object / task / design)</th><th>point</th><th>S</th>"
+         "<th>R</th><th>C</th><th>W</th><th>A</th><th>V</th><th>ζ</th><th>Q</th><th>outcomes</th><th>s</th></tr>" +
+         rows + "</table><p><small>Intervals: 95 % (Wilson for S, R, C; bootstrap for W, A). Hover a value for n.</small></p>";
+  if (!evaluates.empty()) h += radar_section(evaluates);
+
+  std::string grasp_figs;
+  std::size_t pictured = 0;
+  for (const CellData* c : evaluates) {
+    if (pictured++ >= options.max_grasp_pictures || c->evaluations.empty()) break;
+    const json& def = c->cell.definition;
+    if (!def.contains("scene")) continue;
+    const std::vector<StoredGrasp> grasps = db.grasps(c->evaluations[0].key);
+    const std::string label = html_escape(c->cell.task + ", " + c->cell.design);
+    grasp_figs += figure(img(pictures.targets(def["scene"], grasps), "targets"),
+                         "Grasp targets on the object, " + label + ": green success, orange interference, red failure, grey unstable.");
+    for (const char* want : {"success", "failure"}) {
+      const auto it = std::find_if(grasps.begin(), grasps.end(), [&](const StoredGrasp& g) {
+        return g.round == 0 && (want == std::string("success") ? g.outcome == "success" : g.outcome != "success" && g.outcome != "unstable");
+      });
+      if (it != grasps.end())
+        grasp_figs += figure(img(pictures.gripper_at(def["scene"], def["fingers"], *it), want),
+                             "A " + std::string(want) + ", " + label + ": " + html_escape(it->outcome) + " (" +
+                                 html_escape(it->record.value("end_reason", std::string())) + ").");
+    }
+  }
+  if (!grasp_figs.empty()) h += "<h2>Grasps</h2><div class=grid>" + grasp_figs + "</div>";
+
+  std::string slices, sweeps, optimisations;
+  for (const CellData& c : cells) {
+    if (c.cell.kind == "slice" || c.cell.kind == "slice2d") slices += slice_section(c);
+    if (c.cell.kind == "sweep") sweeps += sweep_section(c, db);
+    if (c.cell.kind == "optimize") optimisations += optimize_section(c, pictures);
+  }
+  if (!slices.empty()) h += "<h2>Index landscapes</h2>" + slices;
+  if (!sweeps.empty()) h += "<h2>Success spaces</h2><div class=grid>" + sweeps + "</div>";
+  if (!optimisations.empty()) h += "<h2>Optimisations</h2>" + optimisations;
+
+  h += "<h2>Runs</h2><table><tr><th>shard</th><th>threads</th><th>versions</th><th>cells run / cached / failed</th>"
+       "<th>grasps simulated</th><th>s</th></tr>";
+  for (const auto& r : db.runs()) {  // simulation: the code version every cached result's key carries
+    if (r.value("experiment", std::string()) != experiment) continue;
+    h += "<tr><td>" + html_escape(r.value("shard", std::string())) + "</td><td>" + std::to_string(r.value("threads", 0)) +
+         "</td><td>gripperlab " + html_escape(r.value("gripperlab", std::string("?"))) + ", " +
+         html_escape(r.value("simulation", std::string())) + "</td><td>" +
+         std::to_string(r.value("cells_done", 0)) + " / " + std::to_string(r.value("cells_cached", 0)) + " / " +
+         std::to_string(r.value("cells_failed", 0)) + "</td><td>" + std::to_string(r.value("grasps_simulated", 0)) +
+         "</td><td>" + fixed(r.value("seconds", 0.0), 1) + "</td></tr>";
+  }
+  h += "</table><details><summary>Experiment file</summary><pre>" + html_escape(db.experiment_text(experiment)) +
+       "</pre></details>" + kImageCheck + "</body></html>\n";
+  std::ofstream file(out);
+  if (!file) throw InputError(out.string() + ": cannot open the report for writing");
+  file << h;
+}
+
+}  // namespace glab

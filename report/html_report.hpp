@@ -1,0 +1,35 @@
+// The HTML report of an experiment: one self-contained file (images embedded as PNG data, charts as inline SVG) that
+// opens offline, drawn from the results database only (it never simulates):
+//   summary     the experiment, cells complete, runs (shard, threads, time, versions), the experiment file;
+//   scenes      an off-screen snapshot of each task's scene (table, object, neighbours, obstacles);
+//   designs     each finger design as a shaded 3D view;
+//   indices     every evaluation with its 95 % intervals and outcome counts, and radar plots per design with the
+//               tasks overlaid, relative to the best design (Fig. 14);
+//   grasps      per evaluation, the grasp targets on the object coloured by outcome (Fig. 5), and the gripper at a
+//               representative success and failure;
+//   landscapes  1-D slices: every index and Q against the parameter with intervals (Fig. 15); 2-D slices as
+//               heatmaps of Q and A (Fig. 17);
+//   sweeps      success-space maps under offsets (Figs. 19, 22);
+//   optimisation  the objective per evaluation with the best so far, and the design before and after (Figs. 18, 23).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "report/results_db.hpp"
+
+namespace glab {
+
+struct ReportOptions {
+  int snapshot_width = 480, snapshot_height = 360;
+  std::size_t max_grasp_pictures = 12;  // cells whose grasps get pictures (the first ones)
+};
+
+// Writes the report of `experiment` (its latest expansion's cells). Throws InputError when the experiment is not in
+// the database or the file cannot be written.
+void write_report(const ResultsDb& db, const std::string& experiment, const std::filesystem::path& out,
+                  const ReportOptions& options = {});
+
+std::string html_escape(const std::string& text);
+
+}  // namespace glab

@@ -1,0 +1,128 @@
+#include "report/report_pictures.hpp"
+
+#include <deque>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+
+Eigen::Isometry3d pose_of(const nlohmann::json& j) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const auto& p = j.at("position");
+  const auto& q = j.at("quaternion_wxyz");
+  X.translation() << p[0].get<double>(), p[1].get<double>(), p[2].get<double>();
+  X.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+Rgb outcome_rgb(const std::string& outcome) {
+  if (outcome == "success") return {0.18f, 0.62f, 0.27f};
+  if (outcome == "interference") return {0.94f, 0.54f, 0.14f};
+  if (outcome == "unstable") return {0.6f, 0.6f, 0.6f};
+  return {0.83f, 0.24f, 0.2f};
+}
+
+namespace {
+const Rgb kTable{0.80f, 0.74f, 0.62f}, kObject{0.35f, 0.55f, 0.85f}, kNeighbour{0.62f, 0.68f, 0.78f},
+    kObstacle{0.45f, 0.45f, 0.45f}, kFinger{0.85f, 0.55f, 0.25f}, kBase{0.5f, 0.5f, 0.55f};
+}  // namespace
+
+const TriangleMesh& Pictures::mesh(const std::string& key) {
+  for (const auto& [k, m] : meshes_)
+    if (k == key) return m;
+  auto m = db_.mesh(key);
+  if (!m) throw InputError(db_.path().string() + ": mesh " + key + " is missing from the database");
+  meshes_.emplace_back(key, std::move(*m));
+  return meshes_.back().second;
+}
+
+void Pictures::add_scene(const nlohmann::json& scene, std::vector<DrawItem>& items, bool neighbours) {
+  auto box = [&](const nlohmann::json& b, Rgb color) {
+    owned_.push_back(box_mesh({b["size"][0].get<double>(), b["size"][1].get<double>(), b["size"][2].get<double>()}));
+    items.push_back({nullptr, pose_of(b["X_WB"]), color});
+  };
+  box(scene["table"], kTable);
+  items.push_back({nullptr, pose_of(scene["target"]["X_WO"]), kObject});
+  items.back().mesh = &mesh(scene["target"]["mesh"]);
+  if (neighbours)
+    for (const auto& n : scene["neighbours"]) {
+      items.push_back({nullptr, pose_of(n["X_WO"]), kNeighbour});
+      items.back().mesh = &mesh(n["mesh"]);
+    }
+  for (const auto& o : scene["obstacles"]) box(o, kObstacle);
+}
+
+std::string Pictures::shoot(const std::vector<DrawItem>& items, const Eigen::Vector3d& direction) {
+  // Boxes were pushed into owned_ in the order their items were added with a null mesh.
+  std::vector<DrawItem> drawn = items;
+  std::size_t next = owned_.size();
+  for (auto it = drawn.rbegin(); it != drawn.rend(); ++it)
+    if (!it->mesh) it->mesh = &owned_[--next];
+  const Camera camera = frame_items(drawn, direction);
+  const std::string uri = png_data_uri(render(drawn, camera, width_, height_));
+  owned_.clear();
+  return uri;
+}
+
+std::string Pictures::scene(const nlohmann::json& scene) {
+  if (scene.is_null()) return "";
+  std::vector<DrawItem> items;
+  owned_.reserve(64);
+  add_scene(scene, items, true);
+  return shoot(items, {-1, 1.3, -0.9});
+}
+
+std::string Pictures::fingers(const nlohmann::json& f) {
+  if (f.is_null()) return "";
+  std::vector<DrawItem> items;
+  owned_.reserve(4);
+  items.push_back({&mesh(f["right_G"]), Eigen::Isometry3d::Identity(), kFinger});
+  items.push_back({&mesh(f["left_G"]), Eigen::Isometry3d::Identity(), kFinger});
+  owned_.push_back(box_mesh({f["base_size"][0].get<double>(), f["base_size"][1].get<double>(), f["base_size"][2].get<double>()}));
+  items.push_back({nullptr, pose_of(f["X_GBase"]), kBase});
+  // The gripper frame: z is the approach, x the closing axis; look from the side and below the tip.
+  return shoot(items, {0.9, 0.8, -0.75});
+}
+
+std::string Pictures::targets(const nlohmann::json& scene, const std::vector<StoredGrasp>& grasps) {
+  if (scene.is_null()) return "";
+  const TriangleMesh& object = mesh(scene["target"]["mesh"]);
+  std::vector<DrawItem> items = {{&object, Eigen::Isometry3d::Identity(), {0.8f, 0.82f, 0.86f}}};
+  // Each target as a needle along its approach, ending at the TCP, so targets inside the object's outline show.
+  const double size = object.bounding_box().diagonal().norm();
+  const double r = std::max(1e-3, size / 70), length = size * 0.35;
+  std::size_t shown = 0;
+  for (const StoredGrasp& g : grasps) {
+    if (g.round != 0 || !g.record.contains("X_OG")) continue;
+    const Eigen::Isometry3d X_OG = pose_of(g.record["X_OG"]);
+    Eigen::Isometry3d X_needle = X_OG;
+    X_needle.translate(Eigen::Vector3d(0, 0, -length / 2));
+    owned_.push_back(box_mesh({r * 0.6, r * 0.6, length}));
+    items.push_back({nullptr, X_needle, outcome_rgb(g.outcome)});
+    Eigen::Isometry3d X_tip = X_OG;
+    X_tip.translate(Eigen::Vector3d(0, 0, -length));
+    owned_.push_back(marker_mesh(r));
+    items.push_back({nullptr, X_tip, outcome_rgb(g.outcome)});
+    ++shown;
+  }
+  if (!shown) return "";
+  return shoot(items, {-1, 1.2, -0.8});
+}
+
+std::string Pictures::gripper_at(const nlohmann::json& scene, const nlohmann::json& f, const StoredGrasp& g) {
+  if (scene.is_null() || f.is_null() || !g.record.contains("X_OG")) return "";
+  std::vector<DrawItem> items;
+  owned_.reserve(64);
+  add_scene(scene, items, true);
+  const Eigen::Isometry3d X_WG = pose_of(scene["target"]["X_WO"]) * pose_of(g.record["X_OG"]);
+  const Rgb c = outcome_rgb(g.outcome);
+  items.push_back({&mesh(f["right_G"]), X_WG, c});
+  items.push_back({&mesh(f["left_G"]), X_WG, c});
+  owned_.push_back(box_mesh({f["base_size"][0].get<double>(), f["base_size"][1].get<double>(), f["base_size"][2].get<double>()}));
+  items.push_back({nullptr, X_WG * pose_of(f["X_GBase"]), c});
+  return shoot(items, {-1, 1.3, -0.9});
+}
+
+}  // namespace glab

@@ -1,0 +1,39 @@
+// Internal to report: the snapshots a report shows, composed from the geometry the runner stored with each cell
+// (its "scene" and "fingers" JSON, meshes in the database).
+#pragma once
+
+#include <deque>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "report/results_db.hpp"
+#include "report/snapshot.hpp"
+
+namespace glab {
+
+Eigen::Isometry3d pose_of(const nlohmann::json& j);  // {"position": [...], "quaternion_wxyz": [...]}
+Rgb outcome_rgb(const std::string& outcome);
+
+class Pictures {
+ public:
+  Pictures(const ResultsDb& db, int width, int height) : db_(db), width_(width), height_(height) {}
+  // Each returns a PNG data URI, or "" when the cell has no geometry stored.
+  std::string scene(const nlohmann::json& scene);
+  std::string fingers(const nlohmann::json& fingers);
+  // The grasp targets of an evaluation on the object (its frame), coloured by outcome.
+  std::string targets(const nlohmann::json& scene, const std::vector<StoredGrasp>& grasps);
+  // The open gripper at one grasp (X_WG = X_WO X_OG), coloured by its outcome, in its scene.
+  std::string gripper_at(const nlohmann::json& scene, const nlohmann::json& fingers, const StoredGrasp& grasp);
+
+ private:
+  const TriangleMesh& mesh(const std::string& key);
+  void add_scene(const nlohmann::json& scene, std::vector<DrawItem>& items, bool neighbours);
+  std::string shoot(const std::vector<DrawItem>& items, const Eigen::Vector3d& direction);
+  const ResultsDb& db_;
+  int width_, height_;
+  std::deque<std::pair<std::string, TriangleMesh>> meshes_;  // references stay valid as it grows
+  std::vector<TriangleMesh> owned_;  // boxes and markers made here
+};
+
+}  // namespace glab
