@@ -6,17 +6,6 @@
 
 namespace glab {
 
-Eigen::Isometry3d pose_of(const nlohmann::json& j) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const auto& p = j.at("position");
-  const auto& q = j.at("quaternion_wxyz");
-  X.translation() << p[0].get<double>(), p[1].get<double>(), p[2].get<double>();
-  X.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
-                   .normalized()
-                   .toRotationMatrix();
-  return X;
-}
-
 Rgb outcome_rgb(const std::string& outcome) {
   if (outcome == "success") return {0.18f, 0.62f, 0.27f};
   if (outcome == "interference") return {0.94f, 0.54f, 0.14f};
@@ -41,14 +30,14 @@ const TriangleMesh& Pictures::mesh(const std::string& key) {
 void Pictures::add_scene(const nlohmann::json& scene, std::vector<DrawItem>& items, bool neighbours) {
   auto box = [&](const nlohmann::json& b, Rgb color) {
     owned_.push_back(box_mesh({b["size"][0].get<double>(), b["size"][1].get<double>(), b["size"][2].get<double>()}));
-    items.push_back({nullptr, pose_of(b["X_WB"]), color});
+    items.push_back({nullptr, pose_from_json(b["X_WB"]), color});
   };
   box(scene["table"], kTable);
-  items.push_back({nullptr, pose_of(scene["target"]["X_WO"]), kObject});
+  items.push_back({nullptr, pose_from_json(scene["target"]["X_WO"]), kObject});
   items.back().mesh = &mesh(scene["target"]["mesh"]);
   if (neighbours)
     for (const auto& n : scene["neighbours"]) {
-      items.push_back({nullptr, pose_of(n["X_WO"]), kNeighbour});
+      items.push_back({nullptr, pose_from_json(n["X_WO"]), kNeighbour});
       items.back().mesh = &mesh(n["mesh"]);
     }
   for (const auto& o : scene["obstacles"]) box(o, kObstacle);
@@ -81,7 +70,7 @@ std::string Pictures::fingers(const nlohmann::json& f) {
   items.push_back({&mesh(f["right_G"]), Eigen::Isometry3d::Identity(), kFinger});
   items.push_back({&mesh(f["left_G"]), Eigen::Isometry3d::Identity(), kFinger});
   owned_.push_back(box_mesh({f["base_size"][0].get<double>(), f["base_size"][1].get<double>(), f["base_size"][2].get<double>()}));
-  items.push_back({nullptr, pose_of(f["X_GBase"]), kBase});
+  items.push_back({nullptr, pose_from_json(f["X_GBase"]), kBase});
   // The gripper frame: z is the approach, x the closing axis; look from the side and below the tip.
   return shoot(items, {0.9, 0.8, -0.75});
 }
@@ -96,7 +85,7 @@ std::string Pictures::targets(const nlohmann::json& scene, const std::vector<Sto
   std::size_t shown = 0;
   for (const StoredGrasp& g : grasps) {
     if (g.round != 0 || !g.record.contains("X_OG")) continue;
-    const Eigen::Isometry3d X_OG = pose_of(g.record["X_OG"]);
+    const Eigen::Isometry3d X_OG = pose_from_json(g.record["X_OG"]);
     Eigen::Isometry3d X_needle = X_OG;
     X_needle.translate(Eigen::Vector3d(0, 0, -length / 2));
     owned_.push_back(box_mesh({r * 0.6, r * 0.6, length}));
@@ -116,12 +105,12 @@ std::string Pictures::gripper_at(const nlohmann::json& scene, const nlohmann::js
   std::vector<DrawItem> items;
   owned_.reserve(64);
   add_scene(scene, items, true);
-  const Eigen::Isometry3d X_WG = pose_of(scene["target"]["X_WO"]) * pose_of(g.record["X_OG"]);
+  const Eigen::Isometry3d X_WG = pose_from_json(scene["target"]["X_WO"]) * pose_from_json(g.record["X_OG"]);
   const Rgb c = outcome_rgb(g.outcome);
   items.push_back({&mesh(f["right_G"]), X_WG, c});
   items.push_back({&mesh(f["left_G"]), X_WG, c});
   owned_.push_back(box_mesh({f["base_size"][0].get<double>(), f["base_size"][1].get<double>(), f["base_size"][2].get<double>()}));
-  items.push_back({nullptr, X_WG * pose_of(f["X_GBase"]), c});
+  items.push_back({nullptr, X_WG * pose_from_json(f["X_GBase"]), c});
   return shoot(items, {-1, 1.3, -0.9});
 }
 

@@ -12,7 +12,6 @@
 
 namespace glab {
 
-Eigen::Isometry3d pose_of(const nlohmann::json& j);  // {"position": [...], "quaternion_wxyz": [...]}
 Rgb outcome_rgb(const std::string& outcome);
 
 class Pictures {

@@ -16,6 +16,7 @@
 // primary keys and writes are INSERT OR IGNORE: a restarted run cannot double anything.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -106,6 +107,10 @@ class ResultsDb {
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
 };
+
+// Poses in the results' JSON: {"position": [x, y, z], "quaternion_wxyz": [w, x, y, z]}.
+nlohmann::json pose_to_json(const Eigen::Isometry3d& X);
+Eigen::Isometry3d pose_from_json(const nlohmann::json& j);  // the quaternion normalised
 
 // 16 hex digits of a 64-bit FNV-1a hash: the content addresses of the cache.
 std::string content_hash(const std::string& bytes);

@@ -98,11 +98,6 @@ void Progress::finish() {
   open_ = false;
 }
 
-nlohmann::json pose_to_json(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.rotation());
-  return {{"position", vec(X.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
 nlohmann::json record_to_json(const GraspRecord& r) {
   nlohmann::json g = {{"outcome", outcome_name(r.outcome)},
                       {"end_reason", r.end_reason},
@@ -182,17 +177,6 @@ nlohmann::json evaluation_to_json(const Evaluation& e, bool records) {
 }
 
 namespace {
-
-Eigen::Isometry3d pose_from_json(const nlohmann::json& j) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const auto& p = j.at("position");
-  const auto& q = j.at("quaternion_wxyz");
-  X.translation() << p[0].get<double>(), p[1].get<double>(), p[2].get<double>();
-  X.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
-                   .normalized()
-                   .toRotationMatrix();
-  return X;
-}
 
 Interval interval_from_json(const nlohmann::json& j) {
   return {j.at("value").get<double>(), j.at("low").get<double>(), j.at("high").get<double>(),

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "report/results_db.hpp"  // the results' JSON formats (poses)
 #include "runner/commands/commands.hpp"
 #include "sim/evaluation.hpp"
 
@@ -44,7 +45,6 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-nlohmann::json pose_to_json(const Eigen::Isometry3d& X);
 nlohmann::json record_to_json(const GraspRecord& r);
 nlohmann::json indices_to_json(const Indices& x);
 // The indices, the set sizes, the outcome counts and the feasibility; with `records`, every grasp too.
