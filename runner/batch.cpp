@@ -26,11 +26,9 @@ using nlohmann::json;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-bool is_file_argument(const std::string& s) { return s.find('/') != std::string::npos || s.find('.') != std::string::npos; }
-
 // A built-in's name, or the hash of the file's text.
 std::string content_of(const std::string& name_or_path, const std::string& what) {
-  if (!is_file_argument(name_or_path)) return name_or_path;
+  if (!looks_like_path(name_or_path)) return name_or_path;
   return "file:" + content_hash(read_text_file(name_or_path, what));
 }
 
@@ -419,12 +417,7 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
   } else if (s.kind == "slice" || s.kind == "slice2d") {
     const ParameterInfo* p1 = find_finger_parameter(s.first.param);
     const ParameterInfo* p2 = s.kind == "slice2d" ? find_finger_parameter(s.second.param) : nullptr;
-    auto values = [](const StudyAxis& a) {
-      std::vector<double> v;
-      for (int i = 0; i < a.steps; ++i) v.push_back(a.steps == 1 ? a.from : a.from + (a.to - a.from) * i / (a.steps - 1));
-      return v;
-    };
-    const std::vector<double> v1 = values(s.first), v2 = p2 ? values(s.second) : std::vector<double>{0};
+    const std::vector<double> v1 = axis_values(s.first), v2 = p2 ? axis_values(s.second) : std::vector<double>{0};
     json best;
     double best_q = -1;
     for (double a : v1)

@@ -18,10 +18,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-bool looks_like_file(const std::string& s) {
-  return s.find('/') != std::string::npos || s.find('.') != std::string::npos;
-}
-
 Eigen::Isometry3d pose_from(const StrictMap& m) {
   const Eigen::Vector3d rpy = m.vector3("rpy", Eigen::Vector3d::Zero());
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -80,7 +76,7 @@ Task parse_task_yaml(const std::string& text, const std::string& source) {
 }
 
 Task load_task(const std::string& name_or_path) {
-  if (!looks_like_file(name_or_path)) return builtin_task(name_or_path);
+  if (!looks_like_path(name_or_path)) return builtin_task(name_or_path);
   return parse_task_yaml(read_text_file(name_or_path, "task"), name_or_path);
 }
 
@@ -153,7 +149,7 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source, const
 }
 
 Scene load_scene(const std::string& name_or_path, const SceneObject& target, const LoadOptions& mesh_options) {
-  if (!looks_like_file(name_or_path)) return builtin_scene(name_or_path, target);
+  if (!looks_like_path(name_or_path)) return builtin_scene(name_or_path, target);
   return parse_scene_yaml(read_text_file(name_or_path, "scene"), name_or_path, target, mesh_options);
 }
 

@@ -14,8 +14,6 @@ namespace {
 
 const std::set<std::string> kKinds = {"evaluate", "slice", "slice2d", "sweep", "optimize"};
 
-bool looks_like_path(const std::string& s) { return s.find('/') != std::string::npos || s.find('.') != std::string::npos; }
-
 // A path in the file, relative to the file's folder.
 std::string resolve_path(const std::filesystem::path& source, const std::string& value) {
   const std::filesystem::path p(value);
@@ -70,6 +68,19 @@ StudyAxis parse_axis(const StrictMap& m, const std::string& suffix) {
 
 }  // namespace
 
+std::vector<double> axis_values(const StudyAxis& a) {
+  std::vector<double> v;
+  for (int i = 0; i < a.steps; ++i) v.push_back(a.steps == 1 ? a.from : a.from + (a.to - a.from) * i / (a.steps - 1));
+  return v;
+}
+
+std::vector<double> offset_values(const OffsetAxis& a) {
+  std::vector<double> v;
+  const long n = std::lround(std::floor((a.to - a.from) / a.step + 1e-9));
+  for (long i = 0; i <= n; ++i) v.push_back(a.from + a.step * static_cast<double>(i));
+  return v;
+}
+
 std::string Cell::label() const {
   return study->name + "/" + object->name + "/" + task->name + "/" + design->name;
 }
@@ -86,8 +97,7 @@ std::size_t Cell::planned_evaluations() const {
 std::size_t Cell::planned_grasps() const {
   if (study->kind == "sweep") {
     std::size_t n = 1;
-    for (const OffsetAxis& a : study->offsets)
-      n *= static_cast<std::size_t>(std::floor((a.to - a.from) / a.step + 1e-9)) + 1;
+    for (const OffsetAxis& a : study->offsets) n *= offset_values(a).size();
     return n + 1;  // and the nominal grasp
   }
   return planned_evaluations() * study->grasps;

@@ -56,6 +56,11 @@ struct OffsetAxis {
   std::string axis;  // x, y, z (m), roll, yaw (deg)
   double from = 0, to = 0, step = 0;
 };
+// The values a slice axis visits: `steps` evenly from `from` to `to` (just `from` for one step).
+std::vector<double> axis_values(const StudyAxis& a);
+// The offsets a sweep axis visits: from, from + step, ... up to `to` (within a nanostep).
+std::vector<double> offset_values(const OffsetAxis& a);
+
 struct StudyDef {
   std::string name, kind;  // kind: evaluate, slice, slice2d, sweep, optimize
   std::vector<std::string> objects, tasks, designs;  // the names it runs over

@@ -12,13 +12,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-std::vector<double> values_of(const OffsetAxis& a) {
-  std::vector<double> v;
-  const long n = std::lround(std::floor((a.to - a.from) / a.step + 1e-9));
-  for (long i = 0; i <= n; ++i) v.push_back(a.from + a.step * static_cast<double>(i));
-  return v;
-}
-
 Eigen::Isometry3d offset_pose(const std::vector<OffsetAxis>& axes, const std::vector<double>& values) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (std::size_t k = 0; k < axes.size(); ++k) {
@@ -64,10 +57,10 @@ SweepResult run_sweep(const LoadedContext& ctx, const std::vector<OffsetAxis>& a
   if (axes.empty() || axes.size() > 2) throw InputError("sweep offsets: give one or two axes");
   if (axes.size() == 2 && axes[0].axis == axes[1].axis) throw InputError("sweep offsets: the two axes are the same");
   SweepResult r;
-  for (double a : values_of(axes[0])) {
+  for (double a : offset_values(axes[0])) {
     if (axes.size() == 1) r.offsets.push_back({a});
     else
-      for (double b : values_of(axes[1])) r.offsets.push_back({a, b});
+      for (double b : offset_values(axes[1])) r.offsets.push_back({a, b});
   }
   const Eigen::Isometry3d X_WG0 = ctx.scene.target.X_WO * ctx.nominal_X_OG;
   std::vector<Eigen::Isometry3d> poses = {X_WG0};  // grasp 0 is the nominal one

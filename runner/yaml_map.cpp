@@ -32,6 +32,10 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return s.str();
 }
 
+bool looks_like_path(const std::string& s) {
+  return s.find('/') != std::string::npos || s.find('.') != std::string::npos;
+}
+
 Eigen::Matrix3d rotation_from_rpy_degrees(double roll, double pitch, double yaw) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   return (Eigen::AngleAxisd(yaw * kDeg, Eigen::Vector3d::UnitZ()) *

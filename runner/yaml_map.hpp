@@ -19,6 +19,9 @@ YAML::Node load_yaml(const std::string& text, const std::string& source, const s
 // The whole file; a missing or unreadable one throws InputError naming it.
 std::string read_text_file(const std::string& path, const std::string& what);
 
+// A user's "name or path" argument names a file when it has a '/' or a '.' (built-in names have neither).
+bool looks_like_path(const std::string& s);
+
 // R = Rz(yaw) Ry(pitch) Rx(roll), fixed axes, from degrees: the one conversion of user angles to a rotation.
 Eigen::Matrix3d rotation_from_rpy_degrees(double roll, double pitch, double yaw);
 // x y z (m) roll pitch yaw (degrees), six numbers.

@@ -9,46 +9,34 @@
 #include "geometry/errors.hpp"
 #include "runner/commands/evaluation_io.hpp"
 #include "runner/design_io.hpp"
+#include "runner/experiment.hpp"
 
 namespace glab {
 namespace {
 
-struct Axis {
-  std::string name;
-  double from = 0, to = 0;
-  int steps = 11;
-};
-
 struct SliceArgs {
   ContextArgs context;
   EvaluationArgs evaluation;
-  Axis first, second;
+  StudyAxis first{"", 0, 0, 11}, second{"", 0, 0, 11};
   std::string out = "out/slice.csv";
   bool json = false;
 };
 
-std::vector<double> values_of(const Axis& a) {
-  std::vector<double> v;
-  for (int i = 0; i < a.steps; ++i)
-    v.push_back(a.steps == 1 ? a.from : a.from + (a.to - a.from) * i / (a.steps - 1));
-  return v;
-}
-
 void run(const SliceArgs& args) {
   const LoadedContext ctx = load_context(args.context);
   EvaluationSettings es = evaluation_settings(args.evaluation);
-  const ParameterInfo* p1 = find_finger_parameter(args.first.name);
-  if (!p1) throw InputError("--param: unknown parameter '" + args.first.name + "'");
+  const ParameterInfo* p1 = find_finger_parameter(args.first.param);
+  if (!p1) throw InputError("--param: unknown parameter '" + args.first.param + "'");
   const ParameterInfo* p2 = nullptr;
-  if (!args.second.name.empty()) {
-    p2 = find_finger_parameter(args.second.name);
-    if (!p2) throw InputError("--param2: unknown parameter '" + args.second.name + "'");
-    if (p2 == p1) throw InputError("--param2: '" + args.second.name + "' is already --param");
+  if (!args.second.param.empty()) {
+    p2 = find_finger_parameter(args.second.param);
+    if (!p2) throw InputError("--param2: unknown parameter '" + args.second.param + "'");
+    if (p2 == p1) throw InputError("--param2: '" + args.second.param + "' is already --param");
   }
-  const std::vector<double> v1 = values_of(args.first), v2 = p2 ? values_of(args.second) : std::vector<double>{0};
+  const std::vector<double> v1 = axis_values(args.first), v2 = p2 ? axis_values(args.second) : std::vector<double>{0};
   std::ofstream csv(args.out);
   if (!csv) throw InputError(args.out + ": cannot open for writing");
-  csv << args.first.name << (p2 ? "," + args.second.name : std::string());
+  csv << args.first.param << (p2 ? "," + args.second.param : std::string());
   for (const char* k : {"S", "R", "C", "W", "A"}) csv << "," << k << "," << k << "_low," << k << "_high";
   csv << ",V,zeta,Q,valid,successes,interferences,simulated,unstable\n";
   nlohmann::json points = nlohmann::json::array();
@@ -78,8 +66,8 @@ void run(const SliceArgs& args) {
       csv << "," << x.V << "," << x.zeta << "," << x.Q << "," << (valid ? 1 : 0) << "," << x.outcomes.success << ","
           << x.outcomes.interference << "," << x.outcomes.total() << "," << x.outcomes.unstable << "\n"
           << std::flush;
-      nlohmann::json point = {{args.first.name, a}, {"valid", valid}, {"indices", indices_to_json(x)}};
-      if (p2) point[args.second.name] = b;
+      nlohmann::json point = {{args.first.param, a}, {"valid", valid}, {"indices", indices_to_json(x)}};
+      if (p2) point[args.second.param] = b;
       points.push_back(point);
       progress(++done, total);
     }
@@ -91,8 +79,8 @@ void run(const SliceArgs& args) {
   std::printf("wrote %s: %zu points of %zu grasps each\n", args.out.c_str(), total, es.grasps);
 }
 
-void add_axis(CLI::App& cmd, Axis& a, const std::string& suffix, bool required) {
-  auto* name = cmd.add_option("--param" + suffix, a.name, "Design parameter of axis " + (suffix.empty() ? "1" : suffix));
+void add_axis(CLI::App& cmd, StudyAxis& a, const std::string& suffix, bool required) {
+  auto* name = cmd.add_option("--param" + suffix, a.param, "Design parameter of axis " + (suffix.empty() ? "1" : suffix));
   if (required) name->required();
   cmd.add_option("--from" + suffix, a.from, "First value (m, N, ratio; degrees for angles)");
   cmd.add_option("--to" + suffix, a.to, "Last value");
