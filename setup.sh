@@ -65,6 +65,7 @@ case "${1:-}" in
     ctest --test-dir build --output-on-failure -j "$JOBS"
     build build-sanitize Sanitize
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
       ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" ;;
   *)
     sed -n '2,10p' "$0"
