@@ -163,7 +163,10 @@ TEST(Batch, KilledRunResumesToExactlyTheUninterruptedResults) {
   ASSERT_GE(cells_seen, 1u);
   ASSERT_LT(cells_seen, 5u);
   const BatchSummary resumed = run(e, dir / "killed");
-  EXPECT_EQ(resumed.cells_cached, cells_seen);  // what was whole at the kill is kept, not redone
+  // What was whole at the kill is kept, not redone (a cell may have landed between the last look and the kill).
+  EXPECT_GE(resumed.cells_cached, cells_seen);
+  EXPECT_EQ(resumed.cells_cached + resumed.cells_done, 5u);
+  EXPECT_GE(resumed.cells_done, 1u);
   EXPECT_EQ(resumed.cells_failed, 0u);
   EXPECT_EQ(digest(dir / "killed"), digest(dir / "whole"));
   expect_whole_cells(db, cells_seen);
