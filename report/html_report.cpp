@@ -126,14 +126,21 @@ std::string radar_section(const std::vector<const CellData*>& evaluates) {
   return out;
 }
 
+// A design parameter with its unit, for an axis.
+std::string param_label(const std::string& p) {
+  if (p.find("angle") != std::string::npos || p.find("tilt") != std::string::npos) return p + " (deg)";
+  if (p == "force") return p + " (N)";
+  if (p == "chamfer_depth") return p + " (ratio of width)";
+  return p + " (m)";
+}
+
 std::string slice_section(const CellData& c) {
   const json axes = c.cell.definition["study"]["axes"];
   const std::string p1 = axes[0]["param"];
   if (axes.size() == 1) {
     LineChart chart;
     chart.title = c.cell.study + ": " + c.cell.object + ", " + c.cell.task + ", " + c.cell.design;
-    chart.x_label = p1 + (p1.find("angle") != std::string::npos || p1.find("tilt") != std::string::npos ? " (deg)"
-                          : p1 == "force" ? " (N)" : p1 == "chamfer_depth" ? " (ratio)" : " (m)");
+    chart.x_label = param_label(p1);
     chart.y_label = "index";
     std::size_t colour = 0;
     for (const char* k : {"S", "R", "C", "W", "A", "V", "zeta", "Q"}) {
@@ -168,8 +175,8 @@ std::string slice_section(const CellData& c) {
   for (const char* k : {"Q", "A"}) {
     Heatmap m;
     m.title = std::string(k) + ": " + c.cell.object + ", " + c.cell.task + ", " + c.cell.design;
-    m.x_label = p1;
-    m.y_label = p2;
+    m.x_label = param_label(p1);
+    m.y_label = param_label(p2);
     m.value_label = k;
     m.x = xs;
     m.y = ys;
