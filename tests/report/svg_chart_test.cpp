@@ -5,17 +5,42 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
+#include <cctype>
 
 namespace glab {
 namespace {
 
-std::vector<std::string> all(const std::string& text, const std::string& pattern) {
+// For each element that has `marker` in its tag, the value of its attribute `attr`. (Plain string search: GCC 12
+// warns falsely inside std::regex at -O1.)
+std::vector<std::string> attribute_of(const std::string& svg, const std::string& marker, const std::string& attr) {
   std::vector<std::string> out;
-  const std::regex re(pattern);
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
+  for (std::size_t at = svg.find(marker); at != std::string::npos; at = svg.find(marker, at + 1)) {
+    const std::size_t end = svg.find('>', at), a = svg.find(" " + attr + "=\"", at);
+    if (a == std::string::npos || a > end) continue;
+    const std::size_t from = a + attr.size() + 3;
+    out.push_back(svg.substr(from, svg.find('"', from) - from));
+  }
   return out;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+std::vector<double> numbers(const std::string& text) {
+  std::vector<double> v;
+  std::string token;
+  for (char c : text + " ") {
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-') {
+      token += c;
+    } else if (!token.empty()) {
+      v.push_back(std::stod(token));
+      token.clear();
+    }
+  }
+  return v;
 }
 
 TEST(SvgChart, RadarVerticesAreTheIndicesOnTheirAxes) {
@@ -23,10 +48,9 @@ TEST(SvgChart, RadarVerticesAreTheIndicesOnTheirAxes) {
   c.axes = {"S", "R", "C", "W"};
   c.series = {{"top", "#f00", {}, {1.0, 0.5, 0.25, 0.0}, {}, {}}};
   const std::string svg = svg_radar_chart(c);
-  const auto polygons = all(svg, "class=\"radar\" points=\"([^\"]*)\"");
+  const auto polygons = attribute_of(svg, "class=\"radar\"", "points");
   ASSERT_EQ(polygons.size(), 1u);
-  std::vector<double> xy;
-  for (const auto& v : all(polygons[0], "([-0-9.]+)")) xy.push_back(std::stod(v));
+  const std::vector<double> xy = numbers(polygons[0]);
   ASSERT_EQ(xy.size(), 8u);
   // Axis 0 points up from the centre, axis 1 right: value 1 on axis 0 is one radius above the centre.
   EXPECT_NEAR(xy[0], kRadarCentreX, 0.06);
@@ -46,12 +70,12 @@ TEST(SvgChart, LineChartHasOneMarkerPerValueWithItsHoverValue) {
   c.series = {{"Q", "#000", {0, 0.01, 0.02}, {0.1, NAN, 0.3}, {0.05, NAN, 0.2}, {0.2, NAN, 0.4}},
               {"S", "#f00", {0, 0.01, 0.02}, {0.5, 0.6, 0.7}, {}, {}}};
   const std::string svg = svg_line_chart(c);
-  const auto ys = all(svg, "class=\"point\"[^>]*data-y=\"([^\"]*)\"");
+  const auto ys = attribute_of(svg, "class=\"point\"", "data-y");
   EXPECT_EQ(ys, (std::vector<std::string>{"0.1", "0.3", "0.5", "0.6", "0.7"}));  // the NaN is a gap
   EXPECT_NE(svg.find("<title>Q: 0.3 at 0.02 [0.2, 0.4]</title>"), std::string::npos);
   EXPECT_NE(svg.find("cut_depth (m)"), std::string::npos);
   // Higher values are drawn higher: y pixels decrease as the value grows.
-  const auto cy = all(svg, "class=\"point\" cx=\"[^\"]*\" cy=\"([^\"]*)\"");
+  const auto cy = attribute_of(svg, "class=\"point\"", "cy");
   ASSERT_EQ(cy.size(), 5u);
   EXPECT_GT(std::stod(cy[2]), std::stod(cy[3]));
   EXPECT_GT(std::stod(cy[3]), std::stod(cy[4]));
@@ -64,14 +88,14 @@ TEST(SvgChart, GridsHaveOneCellPerValue) {
   m.z = {{0.1, 0.2, 0.3}, {0.4, NAN, 0.6}};
   m.value_label = "A";
   const std::string svg = svg_heatmap(m);
-  EXPECT_EQ(all(svg, "(class=\"cell\")").size(), 6u);
+  EXPECT_EQ(count(svg, "class=\"cell\""), 6u);
   EXPECT_NE(svg.find("no value"), std::string::npos);
   ClassMap k;
   k.x = {-0.01, 0, 0.01};
   k.y = {0};
   k.cls = {{"aligned", "misaligned", "dropped"}};
   const std::string map = svg_class_map(k);
-  EXPECT_EQ(all(map, "(class=\"cell\")").size(), 3u);
+  EXPECT_EQ(count(map, "class=\"cell\""), 3u);
   for (const char* c : {"aligned", "misaligned", "dropped"})
     EXPECT_NE(map.find("fill=\"" + class_color(c) + "\"><title>"), std::string::npos) << c;
   EXPECT_NE(class_color("aligned"), class_color("dropped"));
