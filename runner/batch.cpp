@@ -99,9 +99,9 @@ class KeyMaker {
     if (c.design->molded) j["mould_opening"] = c.design->mould_opening;
     return j;
   }
-  std::string cell_key(const Cell& c) {
+  std::string cell_key(const Cell& c, const json& context) const {
     const json j = {{"experiment", e_.name}, {"ordinal", c.ordinal}, {"study", study_json(*c.study)},
-                    {"context", context(c)}, {"design", design_key(resolve(*c.design))}};
+                    {"context", context}, {"design", design_key(resolve(*c.design))}};
     return content_hash(j.dump());
   }
 
@@ -471,8 +471,12 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
   const auto start = Clock::now();
   const std::vector<Cell> cells = expand_cells(e);
   KeyMaker keys(e);
+  std::vector<json> contexts;  // each cell's inputs, read once (object meshes, task and scene files)
   std::vector<std::string> cell_keys;
-  for (const Cell& c : cells) cell_keys.push_back(keys.cell_key(c));
+  for (const Cell& c : cells) {
+    contexts.push_back(keys.context(c));
+    cell_keys.push_back(keys.cell_key(c, contexts.back()));
+  }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw InputError(o.out.string() + ": cannot create the output folder (" + ec.message() + ")");
@@ -508,7 +512,7 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
     const std::size_t before = planned_done;
     try {
       const StoredCell sc =
-          run_cell(e, c, cell_keys[i], keys.context(c), threads, db, summary, progress, planned_done);
+          run_cell(e, c, cell_keys[i], contexts[i], threads, db, summary, progress, planned_done);
       ++summary.cells_done;
       progress.cell_finished(c.label(), status_of(sc) + ", " + std::to_string(static_cast<long>(sc.seconds)) + " s");
     } catch (const std::exception& err) {
@@ -543,7 +547,7 @@ std::string describe_batch(const Experiment& e, const BatchOptions& o) {
   std::size_t n = 0, evaluations = 0, grasps = 0, cached = 0;
   for (const Cell& c : cells) {
     if (!in_shard(c, o)) continue;
-    const bool done = db && db->cell(keys.cell_key(c)).has_value();
+    const bool done = db && db->cell(keys.cell_key(c, keys.context(c))).has_value();
     std::snprintf(buf, sizeof buf, "%4d  %-60s %6zu evaluations %8zu grasps%s\n", c.ordinal, c.label().c_str(),
                   c.planned_evaluations(), c.planned_grasps(), done ? "  (in the database)" : "");
     out << buf;
