@@ -3,7 +3,7 @@
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
 #   ./setup.sh test         install (plus slurm-wlm, munge, chromium for two tests), build, run the whole test suite
-#                           in Release and again under ASan + UBSan
+#                           in Release and again under ASan + UBSan (there without the two end-to-end scripts)
 #   ./setup.sh install      the packages only
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -66,7 +66,7 @@ case "${1:-}" in
     build build-sanitize Sanitize
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
-      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" ;;
+      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude e2e ;;
   *)
     sed -n '2,10p' "$0"
     exit 1 ;;

@@ -2,6 +2,8 @@
 
 #include <fcl/fcl.h>
 
+#include <algorithm>
+
 namespace glab {
 
 struct CollisionShape::Impl {
@@ -42,6 +44,16 @@ bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const Colli
   fcl::CollisionResultd result;
   fcl::collide(&oa, &ob, request, result);
   return result.isCollision();
+}
+
+double distance(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
+                const Eigen::Isometry3d& X_WB) {
+  fcl::CollisionObjectd oa(a.impl().geometry, fcl::Transform3d(X_WA.matrix()));
+  fcl::CollisionObjectd ob(b.impl().geometry, fcl::Transform3d(X_WB.matrix()));
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(&oa, &ob, request, result);
+  return std::max(0.0, result.min_distance);  // FCL reports -1 (or a depth) for intersecting shapes
 }
 
 }  // namespace glab

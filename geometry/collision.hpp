@@ -29,4 +29,8 @@ class CollisionShape {
 bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
              const Eigen::Isometry3d& X_WB);
 
+// The least distance between the surfaces of A at X_WA and B at X_WB (m); 0 when they intersect. Thread-safe.
+double distance(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
+                const Eigen::Isometry3d& X_WB);
+
 }  // namespace glab

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <list>
+#include <mutex>
 
 #include "geometry/errors.hpp"
 #include "geometry/ray_caster.hpp"
@@ -48,9 +51,17 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
   };
   auto idx = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * f.dims_.y() + j) * f.dims_.x() + i; };
 
-  // Unsigned distance within the band, triangle by triangle over the nodes of its expanded bounding box.
+  // Unsigned distance within the band, triangle by triangle over the nodes near it. A node is no nearer to a
+  // triangle than to its plane or to its bounding sphere, so along each grid row only the nodes inside both the
+  // plane's slab and the sphere, grown by the band, are visited, and a node whose plane distance is not below its
+  // current value is passed over (the exact distance is several times dearer than the plane's).
   for (const auto& t : mesh.faces) {
     const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    const double twice_area = normal.norm();
+    const Eigen::Vector3d unit_normal = twice_area > 0 ? Eigen::Vector3d(normal / twice_area) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d centre = (a + b + c) / 3;
+    const double reach = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()}) + band;
     Eigen::Vector3d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
     lo = lo.cwiseMin(c).array() - band;
     hi = hi.cwiseMax(c).array() + band;
@@ -60,11 +71,31 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
       h[d] = std::min(f.dims_[d] - 1, static_cast<int>(std::ceil((hi[d] - f.origin_[d]) / cell)));
     }
     for (int k = l.z(); k <= h.z(); ++k)
-      for (int j = l.y(); j <= h.y(); ++j)
-        for (int i = l.x(); i <= h.x(); ++i) {
-          double& d = dist[idx(i, j, k)];
-          d = std::min(d, point_triangle_distance(node(i, j, k), a, b, c));
+      for (int j = l.y(); j <= h.y(); ++j) {
+        // The row x = origin.x + cell i: the sphere's chord, then the slab |n . (p - a)| < band.
+        const Eigen::Vector3d row = node(0, j, k);
+        const double dy = row.y() - centre.y(), dz = row.z() - centre.z();
+        const double chord2 = reach * reach - dy * dy - dz * dz;
+        if (chord2 <= 0) continue;
+        const double half = std::sqrt(chord2);
+        double x_lo = centre.x() - half, x_hi = centre.x() + half;
+        const double s0 = unit_normal.dot(row - a);  // plane distance at x = row.x
+        if (std::abs(unit_normal.x()) > 1e-12) {
+          const double x1 = row.x() + (-band - s0) / unit_normal.x(), x2 = row.x() + (band - s0) / unit_normal.x();
+          x_lo = std::max(x_lo, std::min(x1, x2));
+          x_hi = std::min(x_hi, std::max(x1, x2));
+        } else if (std::abs(s0) >= band) {
+          continue;
         }
+        const int i_lo = std::max(l.x(), static_cast<int>(std::floor((x_lo - f.origin_.x()) / cell)));
+        const int i_hi = std::min(h.x(), static_cast<int>(std::ceil((x_hi - f.origin_.x()) / cell)));
+        for (int i = i_lo; i <= i_hi; ++i) {
+          double& d = dist[idx(i, j, k)];
+          const Eigen::Vector3d p = node(i, j, k);
+          if (std::abs(unit_normal.dot(p - a)) >= d) continue;
+          d = std::min(d, point_triangle_distance(p, a, b, c));
+        }
+      }
   }
 
   // Sign by ray parity along each grid row in +x: inside between odd and even crossings. Rows are offset from the
@@ -103,6 +134,52 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
   for (std::size_t i = 0; i < n; ++i)
     f.values_[i] = static_cast<std::int16_t>(std::lround(std::clamp(dist[i], -band, band) / f.scale_));
   return f;
+}
+
+namespace {
+
+struct CachedField {
+  std::uint64_t key;
+  double cell, band;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> faces;
+  std::shared_ptr<const SignedDistanceField> field;
+};
+
+std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+std::shared_ptr<const SignedDistanceField> SignedDistanceField::shared(const TriangleMesh& mesh, double cell,
+                                                                       double band) {
+  static std::mutex mutex;
+  static std::list<CachedField> cache;  // most recently used first
+  std::uint64_t key = 14695981039346656037ull;
+  key = fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(Eigen::Vector3d), key);
+  key = fnv1a(mesh.faces.data(), mesh.faces.size() * sizeof(mesh.faces[0]), key);
+  auto same = [&](const CachedField& c) {
+    return c.key == key && c.cell == cell && c.band == band && c.vertices == mesh.vertices && c.faces == mesh.faces;
+  };
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = cache.begin(); it != cache.end(); ++it)
+      if (same(*it)) {
+        cache.splice(cache.begin(), cache, it);
+        return it->field;
+      }
+  }
+  // Built outside the lock: two threads asking for a new field at once both build it (the same one).
+  auto field = std::make_shared<const SignedDistanceField>(build(mesh, cell, band));
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& c : cache)
+    if (same(c)) return c.field;
+  cache.push_front({key, cell, band, mesh.vertices, mesh.faces, field});
+  if (cache.size() > kCacheSize) cache.pop_back();
+  return field;
 }
 
 double SignedDistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {

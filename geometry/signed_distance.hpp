@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "geometry/mesh.hpp"
@@ -16,6 +17,11 @@ class SignedDistanceField {
   SignedDistanceField() = default;
   // `cell` the node spacing (m), `band` the half-width of the exact zone (m). The mesh must be watertight.
   static SignedDistanceField build(const TriangleMesh& mesh, double cell, double band);
+  // The same field, from a process-wide cache of the last kCacheSize built (keyed by the mesh's vertices and faces,
+  // compared whole, and the two spacings): a batch evaluates many designs on one object, and a design's fingers
+  // across tasks, and building is the dear part of setting a simulation up. Thread-safe; a field is immutable.
+  static std::shared_ptr<const SignedDistanceField> shared(const TriangleMesh& mesh, double cell, double band);
+  static constexpr std::size_t kCacheSize = 32;
 
   // Distance at p (mesh frame); outside the grid, +band. With `gradient`, also its gradient where the distance is
   // negative (zero elsewhere: contact needs directions inside only).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 
 #include "geometry/collision.hpp"
 #include "geometry/errors.hpp"
@@ -409,11 +410,12 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   const double z_target0 = p_target0.z();
 
   double failed_at = -1;  // when the integrator threw: the state is then not to be read
+  std::size_t steps_before_restart = 0;  // the integrator's count restarts when the fingers jump
   auto finish = [&](Outcome o, const std::string& why) {
     rec.outcome = o;
     rec.end_reason = why;
     rec.sim_time = failed_at >= 0 ? failed_at : now().getTime();
-    rec.steps = static_cast<std::size_t>(integ.getNumStepsTaken());
+    rec.steps = steps_before_restart + static_cast<std::size_t>(integ.getNumStepsTaken());
     rec.max_penetration = contact->max_penetration();
     rec.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
     if (failed_at < 0) rec.object_displacement = (iso(target.getBodyTransform(now())).translation() - p_target0).norm();
@@ -494,6 +496,54 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   rec.X_GO_before = X_GO();
   // Close until the fingers stop (speed < 1 mm/s for 10 steps) or close_time runs out.
   cmd.close_start = now().getTime();
+  if (set.kinematic_close) {
+    // The fingers close through free space at the ramp's speed: start them, moving at that speed, `approach_gap`
+    // before the first contact of either with anything in front of them, as the approach does. Per finger and body,
+    // by sphere tracing: a move by the least surface distance less the gap cannot reach a contact. Within the gap, a
+    // body is passed only while the distance does not shrink with each small move and the finger does not touch it
+    // (it is behind the finger, as a neighbour shoved aside during the approach, or alongside, as the table).
+    const Eigen::Vector3d x_G = X_WG.linear().col(0);
+    const Eigen::Isometry3d X_WR = iso(right.getBodyTransform(now())), X_WL = iso(left.getBodyTransform(now()));
+    std::vector<std::pair<const CollisionShape*, Eigen::Isometry3d>> others = sh.world_shapes;
+    others[0].second = iso(target.getBodyTransform(now()));
+    for (std::size_t i = 0; i < neighbours.size(); ++i) others[2 + i].second = iso(neighbours[i].getBodyTransform(now()));
+    const double qr = right.getOneQ(now(), SimTK::MobilizerQIndex(0)), ql = left.getOneQ(now(), SimTK::MobilizerQIndex(0));
+    double travel = std::max(0.0, std::min(qr, ql) - s_min);
+    constexpr double kProbe = 0.5e-3;  // m: the small move within the gap
+    for (const auto& [finger, X_WF, sign] : {std::tuple{sh.right_shape.get(), X_WR, -1.0},
+                                             std::tuple{sh.left_shape.get(), X_WL, 1.0}})
+      for (const auto& [other, X_Wo] : others) {
+        auto gap_at = [&](double t) {
+          return distance(*finger, Eigen::Translation3d(sign * t * x_G) * X_WF, *other, X_Wo);
+        };
+        double t = 0, d = gap_at(0);
+        for (int k = 0; k < 64 && t < travel; ++k) {
+          if (d >= set.approach_gap + kProbe) {
+            t = std::min(travel, t + d - set.approach_gap);
+            d = gap_at(t);
+            continue;
+          }
+          const double d_next = gap_at(t + kProbe);
+          // Closing in, or still touching (friction with it must be simulated): stop here. An equal gap is a
+          // surface alongside.
+          if (!(d_next >= d - 1e-7 && d_next > 0)) break;
+          t += kProbe;
+          d = d_next;
+        }
+        travel = std::min(travel, t);
+      }
+    if (travel > 0) {
+      SimTK::State s = now();
+      right.setOneQ(s, SimTK::MobilizerQIndex(0), qr - travel);
+      left.setOneQ(s, SimTK::MobilizerQIndex(0), ql - travel);
+      right.setOneU(s, SimTK::MobilizerUIndex(0), -set.close_speed);
+      left.setOneU(s, SimTK::MobilizerUIndex(0), -set.close_speed);
+      cmd.open = std::max(qr, ql) - travel;
+      steps_before_restart += static_cast<std::size_t>(integ.getNumStepsTaken());
+      integ.initialize(s);
+      contact->commit(now());
+    }
+  }
   rec.close_start = cmd.close_start;
   int still = 0;
   const bool closed_early = [&] {

@@ -31,6 +31,7 @@ struct SimulationSettings {
   double approach_gap = 3e-3;     // m
   double dwell_time = 0.0;        // s between the approach and the close
   double close_speed = 0.1;       // m/s of each finger's servo ramp
+  bool kinematic_close = true;    // start the fingers' ramp at `approach_gap` before their first contact
   double close_time = 0.3;        // s at most; the close ends earlier once the fingers have stopped
   double lift_height = 0.1;       // m, straight up in the world
   double lift_speed = 0.24;       // m/s

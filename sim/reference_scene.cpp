@@ -23,6 +23,7 @@ ReferenceSetup reference_setup() {
   r.settings.standoff = 0.08;
   r.settings.approach_speed = 0.4;
   r.settings.kinematic_approach = false;
+  r.settings.kinematic_close = false;
   r.settings.dwell_time = 0.05;
   r.settings.close_time = 0.3;
   r.settings.early_stop = false;

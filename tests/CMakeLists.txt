@@ -69,10 +69,14 @@ target_link_libraries(planning_bench PRIVATE sim gripperlab_warnings)
 add_test(NAME Slurm.ArrayOfShardsThenMergeEqualsOneRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:gripperlab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ArrayOfShardsThenMergeEqualsOneRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
-                     RUN_SERIAL TRUE)
+                     RUN_SERIAL TRUE LABELS e2e)
+
+# The two scripts above and below carry the label e2e: they drive the gripperlab program from the outside (a
+# cluster, a browser) and are run in Release; the sanitizer pass (`ctest -LE e2e`) runs every test of the code.
 
 # End to end: the quickstart's report in headless Chromium (tests/report/report_browser_test.sh): every image
 # loads, nothing on the console, a screenshot that is not blank. Skipped (exit 77) without the chromium package.
 add_test(NAME Report.QuickstartOpensInHeadlessChromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh $<TARGET_FILE:gripperlab> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Report.QuickstartOpensInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)
+set_tests_properties(Report.QuickstartOpensInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500
+                     LABELS e2e)

@@ -93,7 +93,7 @@ ContactGeometry ContactGeometry::make(const TriangleMesh& mesh, double spacing, 
   g.bound_centre = box.center();
   g.bound_radius = box.diagonal().norm() / 2;
   if (with_field) {
-    g.field = std::make_shared<const SignedDistanceField>(SignedDistanceField::build(mesh, cell, std::max(4e-3, 4 * cell)));
+    g.field = SignedDistanceField::shared(mesh, cell, std::max(4e-3, 4 * cell));
   }
   return g;
 }

@@ -64,5 +64,46 @@ TEST(SignedDistance, CylinderRadialDistance) {
   }
 }
 
+// The build visits only nodes near each triangle: at every node its value must still be the brute-force least
+// distance to all triangles (clamped to the band), signed. A revolved profile has tilted triangles of many sizes.
+TEST(SignedDistance, NodeValuesEqualTheBruteForceDistance) {
+  const TriangleMesh mesh = make_revolved({{0.004, 0}, {0.012, 0.003}, {0.009, 0.011}, {0.003, 0.016}}, 20);
+  const double cell = 0.5e-3, band = 2e-3;
+  const SignedDistanceField f = SignedDistanceField::build(mesh, cell, band);
+  std::mt19937 rng(7);
+  int inside = 0, in_band = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const Eigen::Vector3i ijk(std::uniform_int_distribution<int>(1, f.dims().x() - 3)(rng),
+                              std::uniform_int_distribution<int>(1, f.dims().y() - 3)(rng),
+                              std::uniform_int_distribution<int>(1, f.dims().z() - 3)(rng));
+    // Nudged into the cell so the lookup's floor lands on this node.
+    const Eigen::Vector3d p = f.origin() + cell * ijk.cast<double>() + Eigen::Vector3d::Constant(1e-9);
+    double d = INFINITY;
+    for (const auto& t : mesh.faces)
+      d = std::min(d, point_triangle_distance(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+    const double value = f.distance(p);
+    EXPECT_NEAR(std::abs(value), std::min(d, band), 1e-6) << p.transpose();
+    inside += value < 0;
+    in_band += d < band;
+  }
+  EXPECT_GT(inside, 50);    // the sample reaches inside,
+  EXPECT_GT(in_band, 300);  // and the band
+}
+
+TEST(SignedDistance, SharedFieldsAreBuiltOncePerMeshAndSpacing) {
+  const TriangleMesh box = make_box({0.01, 0.02, 0.01});
+  const auto a = SignedDistanceField::shared(box, 0.5e-3, 2e-3);
+  const TriangleMesh copy = box;
+  EXPECT_EQ(SignedDistanceField::shared(copy, 0.5e-3, 2e-3).get(), a.get());  // equal content, same field
+  EXPECT_NE(SignedDistanceField::shared(box, 1e-3, 2e-3).get(), a.get());
+  TriangleMesh moved = box;
+  moved.vertices[0].x() += 1e-4;
+  EXPECT_NE(SignedDistanceField::shared(moved, 0.5e-3, 2e-3).get(), a.get());
+  // The cached field is the built one.
+  const SignedDistanceField built = SignedDistanceField::build(box, 0.5e-3, 2e-3);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.004, 0.0, 0.0), Eigen::Vector3d(0.0051, 0.009, -0.003)})
+    EXPECT_EQ(a->distance(p), built.distance(p));
+}
+
 }  // namespace
 }  // namespace glab
