@@ -1,5 +1,6 @@
 #include "sim/grasp_simulator.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,7 +51,13 @@ SimTK::Rotation rot(const Eigen::Matrix3d& R) {
     for (int j = 0; j < 3; ++j) m(i, j) = R(i, j);
   return SimTK::Rotation(m, true);
 }
-SimTK::Transform xform(const Eigen::Isometry3d& X) { return {rot(X.linear()), vec(X.translation())}; }
+// Element by element: an Eigen block bound to a temporary here trips GCC 12's -Wmaybe-uninitialized under ASan.
+SimTK::Transform xform(const Eigen::Isometry3d& X) {
+  SimTK::Mat33 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = X.matrix()(i, j);
+  return {SimTK::Rotation(m, true), SimTK::Vec3(X.matrix()(0, 3), X.matrix()(1, 3), X.matrix()(2, 3))};
+}
 Eigen::Isometry3d iso(const SimTK::Transform& X) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 3; ++i)
@@ -225,6 +232,7 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
 }
 
 namespace {
+constexpr double kMaxSpeed = 100;  // m/s or rad/s, any generalized speed: above it the run blew up
 // Simbody's exception texts run over several lines: one line of at most 300 characters for a record.
 std::string one_line(const char* text) {
   std::string out;
@@ -354,29 +362,41 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
 
   auto* contact = new ContactForces(matter, 3e-3);
   contact->set_table(xform(scene.table.X_WB), SimTK::Vec3(scene.table.size.x(), scene.table.size.y(), scene.table.size.z()) / 2);
-  const int b_target =
-      contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table, 1 / scene.target.mass);
+  // A free body's inverse inertia and centre of mass, for the contact's rotational stiffness rate.
+  auto turning = [](const TriangleMesh& mesh, double mass) {
+    const MassProperties mp = compute_mass_properties(mesh);
+    return std::pair{Eigen::Matrix3d(mp.inertia_for_mass(mass).inverse()), mp.centroid};
+  };
+  const auto [target_turn, target_com] = turning(*scene.target.mesh, scene.target.mass);
+  const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table,
+                                         1 / scene.target.mass, target_turn, target_com);
   const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right, nullptr, 1 / set.finger_mass);
   const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left, nullptr, 1 / set.finger_mass);
   const int b_base = contact->add_body(base.getMobilizedBodyIndex(), &sh.base);
   std::vector<int> gripper_fixed_pairs, object_finger_pairs(2);
+  std::vector<int> gripper_free_pairs;  // a finger or the base against the object or a neighbour
+  std::vector<int> neighbour_bodies;
   object_finger_pairs[0] = contact->add_pair(b_right, b_target, set.finger_object);
   object_finger_pairs[1] = contact->add_pair(b_left, b_target, set.finger_object);
   const int target_table_pair = contact->add_pair(b_target, ContactForces::kTable, set.object_table);
   std::vector<int> support_pairs = {target_table_pair};  // objects against the table and fixed obstacles
-  contact->add_pair(b_base, b_target, set.finger_object);
+  gripper_free_pairs = {object_finger_pairs[0], object_finger_pairs[1],
+                        contact->add_pair(b_base, b_target, set.finger_object)};
   for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kTable, set.object_table));
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    const auto [turn, com] = turning(*scene.neighbours[i].mesh, scene.neighbours[i].mass);
     const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i],
-                                    &sh.neighbours_on_table[i], 1 / scene.neighbours[i].mass);
+                                    &sh.neighbours_on_table[i], 1 / scene.neighbours[i].mass, turn, com);
+    neighbour_bodies.push_back(b);
     support_pairs.push_back(contact->add_pair(b, ContactForces::kTable, set.object_table));
-    for (int g : {b_right, b_left, b_base}) contact->add_pair(g, b, set.finger_object);
+    for (int g : {b_right, b_left, b_base}) gripper_free_pairs.push_back(contact->add_pair(g, b, set.finger_object));
     contact->add_pair(b_target, b, set.object_object);
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const int b = contact->add_body(obstacles[i].getMobilizedBodyIndex(), &sh.obstacles[i]);
     for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, b, set.object_table));
     support_pairs.push_back(contact->add_pair(b_target, b, set.object_table));
+    for (int n : neighbour_bodies) support_pairs.push_back(contact->add_pair(n, b, set.object_table));
   }
   SimTK::Force::Custom contact_force(forces, contact);
 
@@ -427,13 +447,14 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   double stiffness_rate = 0;
   auto step = [&]() {
     // One step of `set.step`, in equal sub-steps when the contact is stiffer than that step can integrate well
-    // (omega h <= 1.6, inside the limit of 2 where semi-explicit Euler diverges): conforming
-    // contact such as a molded finger's.
+    // (omega h <= 1.2: semi-explicit Euler diverges at 2 undamped, and earlier with the contact's damping; 1.6 let a
+    // fifth of the rotorcap's side grasps blow up): conforming contact such as a molded finger's, or a light part
+    // squeezed far from its centre of mass.
     // The rate is held (decaying over ~35 ms) after a stiff contact: one that chatters on and off would otherwise be
     // re-entered at the full step at every impact, pumping energy in.
     stiffness_rate = std::max(contact->stiffness_rate(), 0.99 * stiffness_rate);
     const double omega_h = std::sqrt(stiffness_rate) * set.step;
-    const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h / 1.6)), 1, 16);
+    const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h / 1.2)), 1, 16);
     const double t0 = now().getTime();
     for (int k = 1; k <= substeps; ++k) {
       try {
@@ -453,15 +474,34 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
         stop_outcome = Outcome::unstable;
         return false;
       }
+    // Energy blow-up: nothing in a grasp moves at 100 m/s or spins at 100 rad/s (a dropped part reaches ~1.5 m/s);
+    // a body flung that fast was launched by a contact the step could not resolve.
+    const SimTK::Vector& u = now().getU();
+    for (int i = 0; i < u.size(); ++i)
+      if (!(std::abs(u[i]) < kMaxSpeed)) {
+        stop_reason = std::string("energy blow-up: a speed of ") + std::to_string(std::abs(u[i])) +
+                      " m/s or rad/s (the limit is 100)";
+        stop_outcome = Outcome::unstable;
+        return false;
+      }
     // Before the close only the gripper moves things: an object pressed deep into the table or an obstacle was driven
     // there by the arm, which a real arm's force limit would stop.
-    if (now().getTime() < cmd.close_start)
+    if (now().getTime() < cmd.close_start) {
       for (int p : support_pairs)
         if (contact->pair_depth(p) > set.press_limit) {
           stop_reason = "the gripper pressed an object into the table or an obstacle";
           stop_outcome = Outcome::collision;
           return false;
         }
+      // The same, seen from the gripper: an object that cannot give way (held by the table, an obstacle or another
+      // object) lets the arm's prescribed path drive the gripper into it.
+      for (int p : gripper_free_pairs)
+        if (contact->pair_depth(p) > set.jam_limit) {
+          stop_reason = "the gripper pressed into an object that could not give way";
+          stop_outcome = Outcome::collision;
+          return false;
+        }
+    }
     if (contact->max_penetration() > set.unstable_penetration) {
       // An object falling out of the hand lands hard on the (soft) table: that is a drop, not an instability.
       if (cmd.close_start < now().getTime() && contact->deepest_pair() == target_table_pair) {

@@ -41,6 +41,8 @@ struct SimulationSettings {
   double unstable_penetration = 5e-3;  // m: deeper means the run is unstable
   double press_limit = 1e-3;      // m: an object this deep in the table or an obstacle before the close is a collision
                                   // (about 100 N on a square centimetre: an arm's protective stop)
+  double jam_limit = 2.5e-3;      // m: the gripper this deep in a movable object before the close is a collision (it
+                                  // could not give way); a lone sample point striking at 0.24 m/s reaches ~1 mm
   double finger_mass = 0.05;      // kg each
   double sample_spacing = 2.5e-3; // m between contact sample points
   double field_cell = 0.5e-3;     // m, signed distance field spacing

@@ -99,9 +99,10 @@ ContactGeometry ContactGeometry::make(const TriangleMesh& mesh, double spacing, 
 }
 
 int ContactForces::add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry,
-                            const ContactGeometry* table_geometry, double inverse_mass) {
+                            const ContactGeometry* table_geometry, double inverse_mass,
+                            const Eigen::Matrix3d& inverse_inertia_B, const Eigen::Vector3d& com_B) {
   bodies_.push_back({mobod, &matter_.getMobilizedBody(mobod), geometry, table_geometry ? table_geometry : geometry,
-                     inverse_mass});
+                     inverse_mass, inverse_inertia_B, to_simtk(com_B), inverse_inertia_B.norm() > 0});
   return static_cast<int>(bodies_.size()) - 1;
 }
 
@@ -245,6 +246,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
                              std::vector<ContactSample>* samples) const {
   load_poses(state, true);
   body_stiffness_.assign(bodies_.size(), 0.0);
+  body_turn_rate_.assign(bodies_.size(), 0.0);
   for (std::size_t pi = 0; pi < pairs_.size(); ++pi) {
     const Pair& pair = pairs_[pi];
     const ContactMaterial& m = pair.material;
@@ -318,6 +320,16 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         const double k_n = m.stiffness * w * (1 + 2 * depth / m.stiffening);  // d f_n / d depth
         body_stiffness_[static_cast<std::size_t>(s.from)] += k_n;
         if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;
+        // About the centre of mass: k_n (r x n)^T I^-1 (r x n), the spring's rate through its lever arm.
+        if (A.turns) {
+          const Eigen::Vector3d arm_A = to_eigen(~X_WA.R() * SimTK::cross(p_W - X_WA * A.com_B, n_W));
+          body_turn_rate_[static_cast<std::size_t>(s.from)] += k_n * arm_A.dot(A.inverse_inertia_B * arm_A);
+        }
+        if (!on_table && bodies_[s.into].turns) {
+          const Body& B = bodies_[s.into];
+          const Eigen::Vector3d arm_B = to_eigen(~X_WB.R() * SimTK::cross(p_W - X_WB * B.com_B, n_W));
+          body_turn_rate_[static_cast<std::size_t>(s.into)] += k_n * arm_B.dot(B.inverse_inertia_B * arm_B);
+        }
         // Bristle: stretch from the anchor (in B, carried with it), tangential part only.
         const SimTK::Vec3 q_W = s.stuck[i] ? X_WB * to_simtk(s.anchor[i]) : p_W;
         SimTK::Vec3 stretch = p_W - q_W;
@@ -348,7 +360,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
   }
   stiffness_rate_ = 0;
   for (std::size_t b = 0; b < bodies_.size(); ++b)
-    stiffness_rate_ = std::max(stiffness_rate_, body_stiffness_[b] * bodies_[b].inverse_mass);
+    stiffness_rate_ = std::max(stiffness_rate_, body_stiffness_[b] * bodies_[b].inverse_mass + body_turn_rate_[b]);
 }
 
 void ContactForces::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,

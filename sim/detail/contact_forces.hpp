@@ -42,9 +42,13 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   }
   // Bodies by their mobilized-body index; returns the handle used in pairs.
   // `table_geometry` (coarser points) is what touches the table; by default the body's own.
-  // `inverse_mass`: 1/kg along the body's free directions (0 for a prescribed or fixed body), for the stiffness rate.
+  // `inverse_mass`: 1/kg along the body's free directions (0 for a prescribed or fixed body), for the stiffness rate;
+  // `inverse_inertia_B`: the inverse of its inertia about `com_B` (its centre of mass), in its frame, when it may
+  // turn (zero otherwise): a light part touched far from its centre turns faster than it translates.
   int add_body(SimTK::MobilizedBodyIndex mobod, const ContactGeometry* geometry,
-               const ContactGeometry* table_geometry = nullptr, double inverse_mass = 0);
+               const ContactGeometry* table_geometry = nullptr, double inverse_mass = 0,
+               const Eigen::Matrix3d& inverse_inertia_B = Eigen::Matrix3d::Zero(),
+               const Eigen::Vector3d& com_B = Eigen::Vector3d::Zero());
   // A pair; body_b may be kTable. Returns the pair index.
   int add_pair(int body_a, int body_b, const ContactMaterial& material);
 
@@ -59,7 +63,9 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   int deepest_pair() const { return deepest_pair_; }
   bool pair_touching(int pair) const;                                   // at the last evaluation
   double pair_depth(int pair) const;                                    // deepest point, at the last evaluation
-  // The largest contact stiffness over mass (1/s^2) of any body at the last evaluation: an explicit step h is stable
+  // The largest contact stiffness rate (1/s^2) of any body at the last evaluation: per body, the sum over its
+  // touching points of k_n (1/m + (r x n)^T I^-1 (r x n)), translation and rotation about its centre of mass together
+  // (a bound on the largest eigenvalue of M^-1 K): an explicit step h is stable
   // while sqrt of it times h stays well below 2. Conforming contact (a molded finger) can exceed that at the usual
   // step; the simulator then sub-steps.
   double stiffness_rate() const { return stiffness_rate_; }
@@ -75,6 +81,9 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     const ContactGeometry* geometry;
     const ContactGeometry* table_geometry;
     double inverse_mass;
+    Eigen::Matrix3d inverse_inertia_B;
+    SimTK::Vec3 com_B;
+    bool turns;
   };
   struct Side {  // points of `from` tested against `into`
     int from, into;
@@ -118,7 +127,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   mutable std::vector<SimTK::SpatialVec> V_W_;
   mutable double max_depth_ = 0;
   mutable double stiffness_rate_ = 0;
-  mutable std::vector<double> body_stiffness_;
+  mutable std::vector<double> body_stiffness_;  // N/m, at the last evaluation
+  mutable std::vector<double> body_turn_rate_;  // 1/s^2: rotational stiffness through the inverse inertia
   mutable int deepest_pair_ = -1;
 };
 

@@ -145,6 +145,20 @@ TEST(GraspSimulator, ShovingANeighbourIsInterference) {
   EXPECT_EQ(lenient.outcome, Outcome::success) << lenient.end_reason;
 }
 
+// A neighbour too heavy to push (static friction 0.4 x 50 kg x g = 196 N, far beyond what a finger's contact gives at
+// the press limit) does not give way: the arm's path drives the finger into it, a collision, not an interference.
+TEST(GraspSimulator, DrivingIntoANeighbourThatCannotGiveWayIsCollision) {
+  Reference ref;
+  SceneObject neighbour = ref.scene.target;  // as in the interference test, but 50 kg
+  neighbour.X_WO.translation() << 0, 0.046, 0;
+  neighbour.mass = 50;
+  ref.scene.neighbours.push_back(neighbour);
+  const GraspRecord r = GraspSimulator(ref.scene, ref.gripper, ref.settings, 10).simulate(Reference::side_grasp());
+  EXPECT_EQ(r.outcome, Outcome::collision) << r.end_reason;
+  EXPECT_NE(r.end_reason.find("could not give way"), std::string::npos) << r.end_reason;
+  EXPECT_LT(r.interference, 0.005);  // it hardly moved
+}
+
 // A 90 deg V groove 8 mm deep cradles a cylinder grasped 4 mm off its centre along the approach: by symmetry the
 // cylinder's axis ends in the groove's centre plane (the TCP plane, z_G = 0). Flat fingers leave it where it was.
 TEST(GraspSimulator, VGrooveCentresAnOffCentreCylinderAndFlatFingersDoNot) {
