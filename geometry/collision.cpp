@@ -36,10 +36,15 @@ CollisionShape CollisionShape::box(const Eigen::Vector3d& size) {
   return CollisionShape(std::move(impl));
 }
 
+namespace {
+fcl::CollisionObjectd posed(const CollisionShape& shape, const Eigen::Isometry3d& X_W) {
+  return fcl::CollisionObjectd(shape.impl().geometry, fcl::Transform3d(X_W.matrix()));
+}
+}  // namespace
+
 bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
              const Eigen::Isometry3d& X_WB) {
-  fcl::CollisionObjectd oa(a.impl().geometry, fcl::Transform3d(X_WA.matrix()));
-  fcl::CollisionObjectd ob(b.impl().geometry, fcl::Transform3d(X_WB.matrix()));
+  const fcl::CollisionObjectd oa = posed(a, X_WA), ob = posed(b, X_WB);
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::collide(&oa, &ob, request, result);
@@ -48,8 +53,7 @@ bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const Colli
 
 double distance(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
                 const Eigen::Isometry3d& X_WB) {
-  fcl::CollisionObjectd oa(a.impl().geometry, fcl::Transform3d(X_WA.matrix()));
-  fcl::CollisionObjectd ob(b.impl().geometry, fcl::Transform3d(X_WB.matrix()));
+  const fcl::CollisionObjectd oa = posed(a, X_WA), ob = posed(b, X_WB);
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
   fcl::distance(&oa, &ob, request, result);

@@ -167,6 +167,10 @@ struct GraspSimulator::Shared {
   ContactGeometry target, base, right, left;
   ContactGeometry target_on_table;               // coarser points against the table
   Eigen::Vector3d target_com = Eigen::Vector3d::Zero();  // in O
+  // Inverse inertias about the centres of mass, in the bodies' frames, for the contact's rotational stiffness rate.
+  Eigen::Matrix3d target_inverse_inertia = Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Matrix3d> neighbour_inverse_inertia;
+  std::vector<Eigen::Vector3d> neighbour_com;
   double target_radius = 0;                      // largest distance from the centre of mass to the surface
   std::vector<ContactGeometry> neighbours, neighbours_on_table;  // one per neighbour (they may differ)
   std::vector<ContactGeometry> obstacles;
@@ -195,7 +199,16 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   shared->base_mesh = transformed(make_box(gripper.base.size), Eigen::Affine3d(gripper.X_GBase().matrix()));  // in G
   shared->target = ContactGeometry::make(*scene.target.mesh, s.sample_spacing, s.field_cell);
   shared->target_on_table = ContactGeometry::make(*scene.target.mesh, 2 * s.sample_spacing, s.field_cell, false);
-  shared->target_com = compute_mass_properties(*scene.target.mesh).centroid;
+  {
+    const MassProperties mp = compute_mass_properties(*scene.target.mesh);
+    shared->target_com = mp.centroid;
+    shared->target_inverse_inertia = mp.inertia_for_mass(scene.target.mass).inverse();
+  }
+  for (const auto& n : scene.neighbours) {
+    const MassProperties mp = compute_mass_properties(*n.mesh);
+    shared->neighbour_com.push_back(mp.centroid);
+    shared->neighbour_inverse_inertia.push_back(mp.inertia_for_mass(n.mass).inverse());
+  }
   for (const auto& v : scene.target.mesh->vertices)
     shared->target_radius = std::max(shared->target_radius, (v - shared->target_com).norm());
   shared->base = ContactGeometry::make(shared->base_mesh, s.sample_spacing * 2, 1e-3);
@@ -362,14 +375,8 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
 
   auto* contact = new ContactForces(matter, 3e-3);
   contact->set_table(xform(scene.table.X_WB), SimTK::Vec3(scene.table.size.x(), scene.table.size.y(), scene.table.size.z()) / 2);
-  // A free body's inverse inertia and centre of mass, for the contact's rotational stiffness rate.
-  auto turning = [](const TriangleMesh& mesh, double mass) {
-    const MassProperties mp = compute_mass_properties(mesh);
-    return std::pair{Eigen::Matrix3d(mp.inertia_for_mass(mass).inverse()), mp.centroid};
-  };
-  const auto [target_turn, target_com] = turning(*scene.target.mesh, scene.target.mass);
   const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table,
-                                         1 / scene.target.mass, target_turn, target_com);
+                                         1 / scene.target.mass, sh.target_inverse_inertia, sh.target_com);
   const int b_right = contact->add_body(right.getMobilizedBodyIndex(), &sh.right, nullptr, 1 / set.finger_mass);
   const int b_left = contact->add_body(left.getMobilizedBodyIndex(), &sh.left, nullptr, 1 / set.finger_mass);
   const int b_base = contact->add_body(base.getMobilizedBodyIndex(), &sh.base);
@@ -384,9 +391,9 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
                         contact->add_pair(b_base, b_target, set.finger_object)};
   for (int g : {b_right, b_left, b_base}) gripper_fixed_pairs.push_back(contact->add_pair(g, ContactForces::kTable, set.object_table));
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
-    const auto [turn, com] = turning(*scene.neighbours[i].mesh, scene.neighbours[i].mass);
     const int b = contact->add_body(neighbours[i].getMobilizedBodyIndex(), &sh.neighbours[i],
-                                    &sh.neighbours_on_table[i], 1 / scene.neighbours[i].mass, turn, com);
+                                    &sh.neighbours_on_table[i], 1 / scene.neighbours[i].mass,
+                                    sh.neighbour_inverse_inertia[i], sh.neighbour_com[i]);
     neighbour_bodies.push_back(b);
     support_pairs.push_back(contact->add_pair(b, ContactForces::kTable, set.object_table));
     for (int g : {b_right, b_left, b_base}) gripper_free_pairs.push_back(contact->add_pair(g, b, set.finger_object));

@@ -273,6 +273,9 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         X_WB = X_WT_;
       }
       const SimTK::Transform X_BW = ~X_WB;
+      // The centres of mass in W, once per side: the lever arms of the rotational stiffness rate.
+      const SimTK::Vec3 com_A_W = X_WA * A.com_B;
+      const SimTK::Vec3 com_B_W = on_table ? SimTK::Vec3(0) : X_WB * bodies_[s.into].com_B;
       const double w = ga.point_area * share;
       SimTK::Vec3 force_a(0), torque_a(0), force_b(0), torque_b(0);
       const SimTK::Transform X_BA = X_BW * X_WA;
@@ -322,12 +325,12 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;
         // About the centre of mass: k_n (r x n)^T I^-1 (r x n), the spring's rate through its lever arm.
         if (A.turns) {
-          const Eigen::Vector3d arm_A = to_eigen(~X_WA.R() * SimTK::cross(p_W - X_WA * A.com_B, n_W));
+          const Eigen::Vector3d arm_A = to_eigen(~X_WA.R() * SimTK::cross(p_W - com_A_W, n_W));
           body_turn_rate_[static_cast<std::size_t>(s.from)] += k_n * arm_A.dot(A.inverse_inertia_B * arm_A);
         }
         if (!on_table && bodies_[s.into].turns) {
           const Body& B = bodies_[s.into];
-          const Eigen::Vector3d arm_B = to_eigen(~X_WB.R() * SimTK::cross(p_W - X_WB * B.com_B, n_W));
+          const Eigen::Vector3d arm_B = to_eigen(~X_WB.R() * SimTK::cross(p_W - com_B_W, n_W));
           body_turn_rate_[static_cast<std::size_t>(s.into)] += k_n * arm_B.dot(B.inverse_inertia_B * arm_B);
         }
         // Bristle: stretch from the anchor (in B, carried with it), tangential part only.
