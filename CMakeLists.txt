@@ -42,6 +42,9 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 add_library(gripperlab_warnings INTERFACE)
 target_compile_options(gripperlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        $<$<BOOL:${GRIPPERLAB_WERROR}>:-Werror>)
+# Code generation for our own targets, carried with the warnings: no errno from math functions (nothing reads it), so
+# each std::sqrt in the contact loop is one instruction, not a call guarded by a domain check.
+target_compile_options(gripperlab_warnings INTERFACE -fno-math-errno)
 
 # Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> geometry (report reads results,
 # never simulates).

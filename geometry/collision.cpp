@@ -25,6 +25,7 @@ CollisionShape CollisionShape::from_mesh(const TriangleMesh& mesh) {
   model->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
   model->addSubModel(points, tris);
   model->endModel();
+  model->computeLocalAABB();
   auto impl = std::make_unique<Impl>();
   impl->geometry = model;
   return CollisionShape(std::move(impl));
@@ -36,27 +37,23 @@ CollisionShape CollisionShape::box(const Eigen::Vector3d& size) {
   return CollisionShape(std::move(impl));
 }
 
-namespace {
-fcl::CollisionObjectd posed(const CollisionShape& shape, const Eigen::Isometry3d& X_W) {
-  return fcl::CollisionObjectd(shape.impl().geometry, fcl::Transform3d(X_W.matrix()));
-}
-}  // namespace
-
+// The geometry-level queries: a CollisionObject would recompute the shape's bounding box over all its vertices at
+// each construction (a fifth of the kinematic close's cost), and write it into the shape shared across threads.
 bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
              const Eigen::Isometry3d& X_WB) {
-  const fcl::CollisionObjectd oa = posed(a, X_WA), ob = posed(b, X_WB);
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  fcl::collide(&oa, &ob, request, result);
+  fcl::collide(a.impl().geometry.get(), fcl::Transform3d(X_WA.matrix()), b.impl().geometry.get(),
+               fcl::Transform3d(X_WB.matrix()), request, result);
   return result.isCollision();
 }
 
 double distance(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
                 const Eigen::Isometry3d& X_WB) {
-  const fcl::CollisionObjectd oa = posed(a, X_WA), ob = posed(b, X_WB);
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
-  fcl::distance(&oa, &ob, request, result);
+  fcl::distance(a.impl().geometry.get(), fcl::Transform3d(X_WA.matrix()), b.impl().geometry.get(),
+                fcl::Transform3d(X_WB.matrix()), request, result);
   return std::max(0.0, result.min_distance);  // FCL reports -1 (or a depth) for intersecting shapes
 }
 

@@ -130,9 +130,36 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
       }
     }
   f.scale_ = band / 32767;
-  f.values_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    f.values_[i] = static_cast<std::int16_t>(std::lround(std::clamp(dist[i], -band, band) / f.scale_));
+  f.inverse_cell_ = 1 / cell;
+  for (int a = 0; a < 3; ++a) f.bricks_[a] = (f.dims_[a] - 1 + kBrick - 1) / kBrick;
+  f.brick_index_.assign(static_cast<std::size_t>(f.bricks_.x()) * f.bricks_.y() * f.bricks_.z(), kAllOutside);
+  std::array<std::int16_t, kBrickStride> block;
+  for (int bk = 0; bk < f.bricks_.z(); ++bk)
+    for (int bj = 0; bj < f.bricks_.y(); ++bj)
+      for (int bi = 0; bi < f.bricks_.x(); ++bi) {
+        block.fill(32767);  // nodes past the grid's end are never read; +band keeps the brick constant if it is
+        for (int lk = 0; lk < kBrickNodes; ++lk)
+          for (int lj = 0; lj < kBrickNodes; ++lj)
+            for (int li = 0; li < kBrickNodes; ++li) {
+              const int i = bi * kBrick + li, j = bj * kBrick + lj, k = bk * kBrick + lk;
+              if (i >= f.dims_.x() || j >= f.dims_.y() || k >= f.dims_.z()) continue;
+              block[static_cast<std::size_t>((lk * kBrickNodes + lj) * kBrickNodes + li)] =
+                  static_cast<std::int16_t>(std::lround(std::clamp(dist[idx(i, j, k)], -band, band) / f.scale_));
+            }
+        const std::size_t used = kBrickNodes * kBrickNodes * kBrickNodes;
+        const bool all_out = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == 32767; });
+        const bool all_in = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == -32767; });
+        std::int32_t& index = f.brick_index_[(static_cast<std::size_t>(bk) * f.bricks_.y() + bj) * f.bricks_.x() + bi];
+        if (all_out) {
+          index = kAllOutside;
+        } else if (all_in) {
+          index = kAllInside;
+        } else {
+          index = static_cast<std::int32_t>(f.values_.size() / kBrickStride);
+          f.values_.insert(f.values_.end(), block.begin(), block.end());
+        }
+      }
+  f.values_.shrink_to_fit();
   return f;
 }
 
@@ -183,28 +210,38 @@ std::shared_ptr<const SignedDistanceField> SignedDistanceField::shared(const Tri
 }
 
 double SignedDistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
-  const Eigen::Vector3d g = (p - origin_) / cell_;
-  const int i = static_cast<int>(std::floor(g.x())), j = static_cast<int>(std::floor(g.y())),
-            k = static_cast<int>(std::floor(g.z()));
-  if (i < 0 || j < 0 || k < 0 || i + 1 >= dims_.x() || j + 1 >= dims_.y() || k + 1 >= dims_.z()) {
+  const double gx = (p.x() - origin_.x()) * inverse_cell_, gy = (p.y() - origin_.y()) * inverse_cell_,
+               gz = (p.z() - origin_.z()) * inverse_cell_;
+  // Outside the grid (or NaN): compared as doubles, so the truncations below are floors of in-range values.
+  if (!(gx >= 0 && gy >= 0 && gz >= 0 && gx < dims_.x() - 1 && gy < dims_.y() - 1 && gz < dims_.z() - 1)) {
     if (gradient) gradient->setZero();
     return band_;
   }
-  const double u = g.x() - i, v = g.y() - j, w = g.z() - k;
-  const double c000 = at(i, j, k), c100 = at(i + 1, j, k), c010 = at(i, j + 1, k), c110 = at(i + 1, j + 1, k);
-  const double c001 = at(i, j, k + 1), c101 = at(i + 1, j, k + 1), c011 = at(i, j + 1, k + 1),
-               c111 = at(i + 1, j + 1, k + 1);
+  const int i = static_cast<int>(gx), j = static_cast<int>(gy), k = static_cast<int>(gz);
+  const std::int32_t block =
+      brick_index_[(static_cast<std::size_t>(k / kBrick) * bricks_.y() + j / kBrick) * bricks_.x() + i / kBrick];
+  if (block < 0) {  // all nodes of the cell at one value: the interpolant is that value, flat
+    if (gradient) gradient->setZero();
+    return scale_ * (block == kAllOutside ? 32767 : -32767);
+  }
+  const std::int16_t* v = values_.data() + static_cast<std::size_t>(block) * kBrickStride +
+                          ((k % kBrick) * kBrickNodes + j % kBrick) * kBrickNodes + i % kBrick;
+  constexpr int dy = kBrickNodes, dz = kBrickNodes * kBrickNodes;
+  const double u = gx - i, w_y = gy - j, w = gz - k;
+  const double c000 = scale_ * v[0], c100 = scale_ * v[1], c010 = scale_ * v[dy], c110 = scale_ * v[dy + 1];
+  const double c001 = scale_ * v[dz], c101 = scale_ * v[dz + 1], c011 = scale_ * v[dz + dy],
+               c111 = scale_ * v[dz + dy + 1];
   const double c00 = c000 + u * (c100 - c000), c10 = c010 + u * (c110 - c010);
   const double c01 = c001 + u * (c101 - c001), c11 = c011 + u * (c111 - c011);
-  const double c0 = c00 + v * (c10 - c00), c1 = c01 + v * (c11 - c01);
+  const double c0 = c00 + w_y * (c10 - c00), c1 = c01 + w_y * (c11 - c01);
   const double d = c0 + w * (c1 - c0);
   if (gradient && d >= 0) {
     gradient->setZero();  // callers need the direction only inside; skipping it outside halves a lookup's cost
   } else if (gradient) {
-    const double dx0 = (c100 - c000) + v * ((c110 - c010) - (c100 - c000));
-    const double dx1 = (c101 - c001) + v * ((c111 - c011) - (c101 - c001));
+    const double dx0 = (c100 - c000) + w_y * ((c110 - c010) - (c100 - c000));
+    const double dx1 = (c101 - c001) + w_y * ((c111 - c011) - (c101 - c001));
     const double dy0 = c10 - c00, dy1 = c11 - c01;
-    *gradient = Eigen::Vector3d(dx0 + w * (dx1 - dx0), dy0 + w * (dy1 - dy0), c1 - c0) / cell_;
+    *gradient = Eigen::Vector3d(dx0 + w * (dx1 - dx0), dy0 + w * (dy1 - dy0), c1 - c0) * inverse_cell_;
   }
   return d;
 }

@@ -31,17 +31,25 @@ class SignedDistanceField {
   double band() const { return band_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   Eigen::Vector3i dims() const { return dims_; }
+  static constexpr int brick_cells() { return kBrick; }  // cells per brick edge
 
  private:
-  double at(int i, int j, int k) const {
-    return scale_ * values_[(static_cast<std::size_t>(k) * dims_.y() + j) * dims_.x() + i];
-  }
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
-  double cell_ = 0, band_ = 0;
   // Node values in units of band/32767 (0.12 um for a 4 mm band): half the memory of floats, so fewer cache misses
   // in contact lookups, at a resolution far below any contact depth.
+  // Stored in bricks of kBrick^3 cells, each holding its (kBrick+1)^3 nodes (the shared faces repeated), so the eight
+  // corners of any cell lie in one brick, within two cache lines: a lookup in a row-major grid touched four lines,
+  // mostly missing the cache (whole grasps ran 1.1x faster). A brick whose nodes are all +band or
+  // all -band (away from the surface) is not stored: its index says which.
+  static constexpr int kBrick = 4, kBrickNodes = kBrick + 1;
+  static constexpr int kBrickStride = 128;  // int16 per stored brick: 125 nodes, padded to 256 bytes
+  static constexpr std::int32_t kAllOutside = -1, kAllInside = -2;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();    // nodes per axis
+  Eigen::Vector3i bricks_ = Eigen::Vector3i::Zero();  // bricks per axis
+  double cell_ = 0, band_ = 0;
+  double inverse_cell_ = 0;  // lookups multiply: three divisions were a few percent of a contact evaluation
   double scale_ = 0;
+  std::vector<std::int32_t> brick_index_;  // per brick: its block in values_, or kAllOutside / kAllInside
   std::vector<std::int16_t> values_;
 };
 

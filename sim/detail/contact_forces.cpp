@@ -286,21 +286,20 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         s.X_BA_active = X_BA;
         s.active_valid = true;
       }
+      // Each point once into B, where its distance is found; only touching points go on to W.
       for (int i : full_pass ? s.skin : s.active) {
-        const SimTK::Vec3 p_W = X_WA * to_simtk(ga.points[i]);
-        SimTK::Vec3 n_W(0, 0, 1);
+        const SimTK::Vec3 p_B = X_BA * to_simtk(ga.points[i]);
+        SimTK::Vec3 n_B(0, 0, 1);
         double d;
         if (on_table) {
-          SimTK::Vec3 n_T(0, 0, 1);
-          d = box_distance(X_BW * p_W, table_half_, &n_T);
-          n_W = X_WB.R() * n_T;
+          d = box_distance(p_B, table_half_, &n_B);
         } else {
           Eigen::Vector3d grad;
-          d = gb->field->distance(to_eigen(X_BW * p_W), &grad);
+          d = gb->field->distance(to_eigen(p_B), &grad);
           if (d < 0) {
             const double g = grad.norm();
             if (!(g > 0)) d = 0;
-            else n_W = X_WB.R() * to_simtk(grad / g);
+            else n_B = to_simtk(grad / g);
           }
         }
         if (full_pass && d < kActiveMargin) s.active.push_back(i);
@@ -308,6 +307,8 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
           s.proposed_stuck[i] = 0;
           continue;
         }
+        const SimTK::Vec3 p_W = X_WB * p_B;
+        const SimTK::Vec3 n_W = X_WB.R() * n_B;
         const double depth = -d;
         if (depth > max_depth_) {
           max_depth_ = depth;

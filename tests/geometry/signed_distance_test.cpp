@@ -90,6 +90,30 @@ TEST(SignedDistance, NodeValuesEqualTheBruteForceDistance) {
   EXPECT_GT(in_band, 300);  // and the band
 }
 
+// Nodes are stored in bricks that repeat their shared faces: the interpolant must not jump where a lookup passes from
+// one brick to the next (it is continuous, 1-Lipschitz up to the node rounding).
+TEST(SignedDistance, FieldIsContinuousAcrossBricks) {
+  const TriangleMesh mesh = make_revolved({{0.004, 0}, {0.012, 0.003}, {0.009, 0.011}, {0.003, 0.016}}, 20);
+  const double cell = 0.5e-3, band = 2e-3;
+  const SignedDistanceField f = SignedDistanceField::build(mesh, cell, band);
+  const double brick = cell * SignedDistanceField::brick_cells();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int near_surface = 0;
+  for (int n = 0; n < 3000; ++n) {
+    Eigen::Vector3d p = f.origin() + Eigen::Vector3d(u(rng) * 0.024 + 0.002, u(rng) * 0.024 + 0.002, u(rng) * 0.016 + 0.002);
+    const int axis = n % 3;
+    p[axis] = f.origin()[axis] + brick * std::round((p[axis] - f.origin()[axis]) / brick);  // on a brick face
+    Eigen::Vector3d below = p, above = p;
+    below[axis] -= 1e-9;
+    above[axis] += 1e-9;
+    const double a = f.distance(below), b = f.distance(above);
+    EXPECT_NEAR(a, b, 1e-8) << p.transpose() << " axis " << axis;
+    near_surface += std::abs(a) < band;
+  }
+  EXPECT_GT(near_surface, 300);  // the faces crossed run through the band, where the values vary
+}
+
 TEST(SignedDistance, SharedFieldsAreBuiltOncePerMeshAndSpacing) {
   const TriangleMesh box = make_box({0.01, 0.02, 0.01});
   const auto a = SignedDistanceField::shared(box, 0.5e-3, 2e-3);
