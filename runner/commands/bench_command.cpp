@@ -103,9 +103,14 @@ void run(const BenchArgs& args) {
     for (const auto& [name, program] : {std::pair{"mujoco", args.mujoco}, std::pair{"ode", args.ode}}) {
       if (program.empty()) continue;
       const double peer = run_peer(program, args.grasps);
+      // The peers simulate only; ours also takes each success's wrench hull, so the like-for-like ratio leaves it out.
+      double hull = 0;
+      for (const auto& r : records) hull += r.wrench_ms;
+      const double simulation = mean_ms(records) - hull / static_cast<double>(records.size());
       if (peer > 0)
-        std::printf("peer=%s ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f\n", name, peer,
-                    mean_ms(records), mean_ms(records) / peer);
+        std::printf("peer=%s ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f "
+                    "ratio_without_wrench_hull=%.2f\n",
+                    name, peer, mean_ms(records), mean_ms(records) / peer, simulation / peer);
       else
         std::printf("peer=%s unavailable (%s did not run)\n", name, program.c_str());
       std::fflush(stdout);

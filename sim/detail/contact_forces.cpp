@@ -272,13 +272,20 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       } else {
         X_WB = X_WT_;
       }
-      const SimTK::Transform X_BW = ~X_WB;
-      // The centres of mass in W, once per side: the lever arms of the rotational stiffness rate.
-      const SimTK::Vec3 com_A_W = X_WA * A.com_B;
-      const SimTK::Vec3 com_B_W = on_table ? SimTK::Vec3(0) : X_WB * bodies_[s.into].com_B;
+      // The whole contact law in B's frame, where the anchors live: poses and velocities are brought into B once per
+      // side, and only the side's resultant goes back to W.
+      const SimTK::Rotation R_BW = ~X_WB.R();
+      const SimTK::Transform X_BA = ~X_WB * X_WA;
+      const SimTK::Rotation R_AB = ~X_BA.R();
+      const SimTK::Vec3 w_A = R_BW * V_WA[0], v_A = R_BW * V_WA[1];  // A's angular velocity and origin's velocity
+      const SimTK::Vec3 w_B = R_BW * V_WB[0], v_B = R_BW * V_WB[1];
+      const SimTK::Vec3& o_A = X_BA.p();  // A's origin in B
+      // The centres of mass in B: the lever arms of the rotational stiffness rate.
+      const SimTK::Vec3 com_A = X_BA * A.com_B;
+      const SimTK::Vec3 com_B = on_table ? SimTK::Vec3(0) : bodies_[s.into].com_B;
+      const bool a_turns = A.turns, b_turns = !on_table && bodies_[s.into].turns;
       const double w = ga.point_area * share;
-      SimTK::Vec3 force_a(0), torque_a(0), force_b(0), torque_b(0);
-      const SimTK::Transform X_BA = X_BW * X_WA;
+      SimTK::Vec3 force_a(0), torque_a(0), torque_b(0);  // in B; torques about each body's origin
       const bool full_pass = !s.active_valid || travel_bound(X_BA, s.X_BA_active, ga) > 0.5 * kActiveMargin;
       if (full_pass) {
         s.full_pass_uncommitted = true;
@@ -286,20 +293,19 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         s.X_BA_active = X_BA;
         s.active_valid = true;
       }
-      // Each point once into B, where its distance is found; only touching points go on to W.
       for (int i : full_pass ? s.skin : s.active) {
-        const SimTK::Vec3 p_B = X_BA * to_simtk(ga.points[i]);
-        SimTK::Vec3 n_B(0, 0, 1);
+        const SimTK::Vec3 p = X_BA * to_simtk(ga.points[i]);
+        SimTK::Vec3 n(0, 0, 1);  // from B into A
         double d;
         if (on_table) {
-          d = box_distance(p_B, table_half_, &n_B);
+          d = box_distance(p, table_half_, &n);
         } else {
           Eigen::Vector3d grad;
-          d = gb->field->distance(to_eigen(p_B), &grad);
+          d = gb->field->distance(to_eigen(p), &grad);
           if (d < 0) {
             const double g = grad.norm();
             if (!(g > 0)) d = 0;
-            else n_B = to_simtk(grad / g);
+            else n = to_simtk(grad / g);
           }
         }
         if (full_pass && d < kActiveMargin) s.active.push_back(i);
@@ -307,8 +313,6 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
           s.proposed_stuck[i] = 0;
           continue;
         }
-        const SimTK::Vec3 p_W = X_WB * p_B;
-        const SimTK::Vec3 n_W = X_WB.R() * n_B;
         const double depth = -d;
         if (depth > max_depth_) {
           max_depth_ = depth;
@@ -316,49 +320,50 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         }
         pair.touching = true;
         pair.depth = std::max(pair.depth, depth);
-        const SimTK::Vec3 r_a = p_W - X_WA.p(), r_b = p_W - X_WB.p();
-        const SimTK::Vec3 v_rel = (V_WA[1] + SimTK::cross(V_WA[0], r_a)) - (V_WB[1] + SimTK::cross(V_WB[0], r_b));
-        const double v_n = SimTK::dot(v_rel, n_W);
+        const SimTK::Vec3 r_a = p - o_A;
+        const SimTK::Vec3 v_rel = (v_A + SimTK::cross(w_A, r_a)) - (v_B + SimTK::cross(w_B, p));
+        const double v_n = SimTK::dot(v_rel, n);
         const double f_n =
             m.stiffness * w * depth * (1 + depth / m.stiffening) * std::max(0.0, 1 - m.dissipation * v_n);
         const double k_n = m.stiffness * w * (1 + 2 * depth / m.stiffening);  // d f_n / d depth
         body_stiffness_[static_cast<std::size_t>(s.from)] += k_n;
         if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;
         // About the centre of mass: k_n (r x n)^T I^-1 (r x n), the spring's rate through its lever arm.
-        if (A.turns) {
-          const Eigen::Vector3d arm_A = to_eigen(~X_WA.R() * SimTK::cross(p_W - com_A_W, n_W));
-          body_turn_rate_[static_cast<std::size_t>(s.from)] += k_n * arm_A.dot(A.inverse_inertia_B * arm_A);
+        if (a_turns) {
+          const Eigen::Vector3d arm = to_eigen(R_AB * SimTK::cross(p - com_A, n));
+          body_turn_rate_[static_cast<std::size_t>(s.from)] += k_n * arm.dot(A.inverse_inertia_B * arm);
         }
-        if (!on_table && bodies_[s.into].turns) {
-          const Body& B = bodies_[s.into];
-          const Eigen::Vector3d arm_B = to_eigen(~X_WB.R() * SimTK::cross(p_W - com_B_W, n_W));
-          body_turn_rate_[static_cast<std::size_t>(s.into)] += k_n * arm_B.dot(B.inverse_inertia_B * arm_B);
+        if (b_turns) {
+          const Eigen::Vector3d arm = to_eigen(SimTK::cross(p - com_B, n));
+          body_turn_rate_[static_cast<std::size_t>(s.into)] += k_n * arm.dot(bodies_[s.into].inverse_inertia_B * arm);
         }
-        // Bristle: stretch from the anchor (in B, carried with it), tangential part only.
-        const SimTK::Vec3 q_W = s.stuck[i] ? X_WB * to_simtk(s.anchor[i]) : p_W;
-        SimTK::Vec3 stretch = p_W - q_W;
-        stretch -= SimTK::dot(stretch, n_W) * n_W;
-        const SimTK::Vec3 v_t = v_rel - v_n * n_W;
+        // Bristle: stretch from the anchor (in B), tangential part only.
+        const SimTK::Vec3 q = s.stuck[i] ? to_simtk(s.anchor[i]) : p;
+        SimTK::Vec3 stretch = p - q;
+        stretch -= SimTK::dot(stretch, n) * n;
+        const SimTK::Vec3 v_t = v_rel - v_n * n;
         SimTK::Vec3 f_t = -(m.bristle_stiffness * w) * stretch - (m.bristle_damping * w) * v_t;
         const double cap = m.friction * f_n, ft = f_t.norm();
-        SimTK::Vec3 new_anchor_W = q_W;
+        SimTK::Vec3 new_anchor = q;
         if (ft > cap) {
           f_t *= cap / ft;
           const double len = stretch.norm(), allowed = cap / (m.bristle_stiffness * w);
-          if (len > allowed) new_anchor_W = p_W - stretch * (allowed / len);  // slide the anchor along
+          if (len > allowed) new_anchor = p - stretch * (allowed / len);  // slide the anchor along
         }
         s.proposed_stuck[i] = 1;
-        s.proposed[i] = to_eigen(X_BW * new_anchor_W);
-        const SimTK::Vec3 f_W = f_n * n_W + f_t;
-        force_a += f_W;
-        torque_a += SimTK::cross(r_a, f_W);
-        force_b -= f_W;
-        torque_b -= SimTK::cross(r_b, f_W);
-        if (samples) samples->push_back({static_cast<int>(pi), s.from, s.into, to_eigen(p_W), to_eigen(n_W), to_eigen(f_W)});
+        s.proposed[i] = to_eigen(new_anchor);
+        const SimTK::Vec3 f = f_n * n + f_t;
+        force_a += f;
+        torque_a += SimTK::cross(r_a, f);
+        torque_b -= SimTK::cross(p, f);
+        if (samples)
+          samples->push_back({static_cast<int>(pi), s.from, s.into, to_eigen(X_WB * p), to_eigen(X_WB.R() * n),
+                              to_eigen(X_WB.R() * f)});
       }
       if (body_forces) {
-        (*body_forces)[A.mobod] += SimTK::SpatialVec(torque_a, force_a);
-        if (!on_table) (*body_forces)[bodies_[s.into].mobod] += SimTK::SpatialVec(torque_b, force_b);
+        const SimTK::Vec3 force_W = X_WB.R() * force_a;
+        (*body_forces)[A.mobod] += SimTK::SpatialVec(X_WB.R() * torque_a, force_W);
+        if (!on_table) (*body_forces)[bodies_[s.into].mobod] += SimTK::SpatialVec(X_WB.R() * torque_b, -force_W);
       }
     }
   }
