@@ -38,7 +38,7 @@ CollisionShape CollisionShape::box(const Eigen::Vector3d& size) {
 }
 
 // The geometry-level queries: a CollisionObject would recompute the shape's bounding box over all its vertices at
-// each construction (a fifth of the kinematic close's cost), and write it into the shape shared across threads.
+// each construction (about a third of these queries' cost), and write it into the shape shared across threads.
 bool collide(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
              const Eigen::Isometry3d& X_WB) {
   fcl::CollisionRequestd request;

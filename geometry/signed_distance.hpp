@@ -38,8 +38,8 @@ class SignedDistanceField {
   // in contact lookups, at a resolution far below any contact depth.
   // Stored in bricks of kBrick^3 cells, each holding its (kBrick+1)^3 nodes (the shared faces repeated), so the eight
   // corners of any cell lie in one brick, within two cache lines: a lookup in a row-major grid touched four lines,
-  // mostly missing the cache (whole grasps ran 1.1x faster). A brick whose nodes are all +band or
-  // all -band (away from the surface) is not stored: its index says which.
+  // mostly missing the cache (whole grasps ran 1.1x faster). A brick whose nodes are all +band or all -band (away
+  // from the surface) is not stored: its index says which.
   static constexpr int kBrick = 4, kBrickNodes = kBrick + 1;
   static constexpr int kBrickStride = 128;  // int16 per stored brick: 125 nodes, padded to 256 bytes
   static constexpr std::int32_t kAllOutside = -1, kAllInside = -2;
