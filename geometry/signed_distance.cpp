@@ -129,7 +129,7 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
         if (inside) dist[idx(i, j, k)] = -dist[idx(i, j, k)];
       }
     }
-  f.scale_ = band / 32767;
+  f.scale_ = band / kBandUnits;
   f.inverse_cell_ = 1 / cell;
   for (int a = 0; a < 3; ++a) f.bricks_[a] = (f.dims_[a] - 1 + kBrick - 1) / kBrick;
   f.brick_index_.assign(static_cast<std::size_t>(f.bricks_.x()) * f.bricks_.y() * f.bricks_.z(), kAllOutside);
@@ -137,7 +137,7 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
   for (int bk = 0; bk < f.bricks_.z(); ++bk)
     for (int bj = 0; bj < f.bricks_.y(); ++bj)
       for (int bi = 0; bi < f.bricks_.x(); ++bi) {
-        block.fill(32767);  // nodes past the grid's end are never read; +band keeps the brick constant if it is
+        block.fill(kBandUnits);  // nodes past the grid's end are never read; +band keeps the brick constant if it is
         for (int lk = 0; lk < kBrickNodes; ++lk)
           for (int lj = 0; lj < kBrickNodes; ++lj)
             for (int li = 0; li < kBrickNodes; ++li) {
@@ -147,8 +147,8 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
                   static_cast<std::int16_t>(std::lround(std::clamp(dist[idx(i, j, k)], -band, band) / f.scale_));
             }
         const std::size_t used = kBrickNodes * kBrickNodes * kBrickNodes;
-        const bool all_out = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == 32767; });
-        const bool all_in = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == -32767; });
+        const bool all_out = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == kBandUnits; });
+        const bool all_in = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == -kBandUnits; });
         std::int32_t& index = f.brick_index_[(static_cast<std::size_t>(bk) * f.bricks_.y() + bj) * f.bricks_.x() + bi];
         if (all_out) {
           index = kAllOutside;
@@ -222,7 +222,7 @@ double SignedDistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d* 
       brick_index_[(static_cast<std::size_t>(k / kBrick) * bricks_.y() + j / kBrick) * bricks_.x() + i / kBrick];
   if (block < 0) {  // all nodes of the cell at one value: the interpolant is that value, flat
     if (gradient) gradient->setZero();
-    return scale_ * (block == kAllOutside ? 32767 : -32767);
+    return scale_ * (block == kAllOutside ? kBandUnits : -kBandUnits);
   }
   const std::int16_t* v = values_.data() + static_cast<std::size_t>(block) * kBrickStride +
                           ((k % kBrick) * kBrickNodes + j % kBrick) * kBrickNodes + i % kBrick;

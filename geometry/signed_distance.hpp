@@ -43,6 +43,7 @@ class SignedDistanceField {
   static constexpr int kBrick = 4, kBrickNodes = kBrick + 1;
   static constexpr int kBrickStride = 128;  // int16 per stored brick: 125 nodes, padded to 256 bytes
   static constexpr std::int32_t kAllOutside = -1, kAllInside = -2;
+  static constexpr std::int16_t kBandUnits = 32767;  // a node value of +band
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();    // nodes per axis
   Eigen::Vector3i bricks_ = Eigen::Vector3i::Zero();  // bricks per axis
