@@ -1,5 +1,6 @@
 #include "geometry/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/errors.hpp"
@@ -10,6 +11,13 @@ namespace glab {
 
 FingerPair Gripper::finger_pair(double opening) const {
   return custom_fingers ? make_finger_pair(design, opening, *custom_fingers) : make_finger_pair(design, opening);
+}
+
+FingerPair Gripper::collision_pair(double opening) const {
+  if (custom_fingers) return finger_pair(opening);
+  FingerMeshOptions coarse;
+  coarse.face_resolution = 2 * std::max(design.length, design.depth);  // one grid cell: only the slope breaks split
+  return make_finger_pair(design, opening, coarse);
 }
 
 Eigen::Isometry3d Gripper::X_GBase() const {

@@ -57,6 +57,10 @@ struct Gripper {
   FingerDesign design;
   std::shared_ptr<const CustomFingers> custom_fingers;  // when set, these meshes replace the design's geometry
   FingerPair finger_pair(double opening) const;
+  // The same surfaces meshed as coarsely as their sharp features allow (no face grid: 12 triangles a finger instead
+  // of 1,360 for the standard design), for collision and distance queries, whose cost grows with the triangle
+  // count; contact needs finger_pair's fine face. Custom fingers are returned as they are.
+  FingerPair collision_pair(double opening) const;
   // The base box's centre in G: behind the fingers' base along -z.
   Eigen::Isometry3d X_GBase() const;
 };

@@ -57,7 +57,7 @@ struct Context {
       : scene(sc), gripper(g), task(t), settings(s), mesh(*sc.target.mesh), rays(mesh),
         target_shape(CollisionShape::from_mesh(mesh)), base_shape(CollisionShape::box(g.base.size)),
         right_shape(CollisionShape::box({1, 1, 1})), left_shape(CollisionShape::box({1, 1, 1})),
-        table_shape(CollisionShape::box(sc.table.size)), open_pair(g.finger_pair(g.design.max_opening())),
+        table_shape(CollisionShape::box(sc.table.size)), open_pair(g.collision_pair(g.design.max_opening())),
         inside_offset(1e-7 * mesh.bounding_box().diagonal().norm()) {
     right_shape = CollisionShape::from_mesh(open_pair.right_F);
     left_shape = CollisionShape::from_mesh(open_pair.left_L);

@@ -229,8 +229,13 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
     shared->obstacles.push_back(ContactGeometry::make(shared->obstacle_meshes.back(), s.sample_spacing * 2, 1e-3));
   }
   shared->base_shape = std::make_unique<CollisionShape>(CollisionShape::box(gripper.base.size));
-  shared->right_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(shared->closed_pair.right_F));
-  shared->left_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(shared->closed_pair.left_L));
+  {
+    // Placed by closed_pair's frames, which the coarse pair shares.
+    const FingerPair coarse = gripper.collision_pair(gripper.design.max_opening());
+    GLAB_ASSERT(coarse.X_GR.isApprox(shared->closed_pair.X_GR, 0) && coarse.X_GL.isApprox(shared->closed_pair.X_GL, 0));
+    shared->right_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(coarse.right_F));
+    shared->left_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(coarse.left_L));
+  }
   shared->owned_shapes.reserve(2 + scene.neighbours.size() + scene.obstacles.size());
   shared->owned_shapes.push_back(CollisionShape::from_mesh(*scene.target.mesh));
   shared->owned_shapes.push_back(CollisionShape::box(scene.table.size));

@@ -8,7 +8,9 @@
 #include "../test_support.hpp"
 
 #include "geometry/errors.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/objects.hpp"
+#include "geometry/signed_distance.hpp"
 
 namespace glab {
 namespace {
@@ -55,6 +57,43 @@ TEST(Task, ApproachConesOfThePaper) {
   EXPECT_TRUE(cone.allows(dir(9)));
   EXPECT_FALSE(cone.allows(dir(11)));
   EXPECT_THROW(builtin_task("sideways"), InputError);
+}
+
+// The collision pair is the contact pair's surface without the face grid: the same volume and area, each mesh's
+// vertices on the other's surface, the same frames, and far fewer triangles.
+TEST(Gripper, CollisionPairIsTheFingerSurfaceMeshedCoarsely) {
+  const double deg = std::numbers::pi / 180;
+  auto on_surface = [](const TriangleMesh& points, const TriangleMesh& surface) {
+    double worst = 0;
+    for (const auto& p : points.vertices) {
+      double d = INFINITY;
+      for (const auto& f : surface.faces)
+        d = std::min(d, point_triangle_distance(p, surface.vertices[f[0]], surface.vertices[f[1]], surface.vertices[f[2]]));
+      worst = std::max(worst, d);
+    }
+    return worst;
+  };
+  Gripper standard, chamfered_cutout, tilted;
+  chamfered_cutout.design.chamfer_depth = 0.5;
+  chamfered_cutout.design.cut_depth = 0.01;
+  chamfered_cutout.design.cut_angle = 90 * deg;
+  tilted.design.cut_depth = 0.008;
+  tilted.design.cut_angle = 60 * deg;
+  tilted.design.cut_tilt = 30 * deg;
+  tilted.design.tcp_offset = 0.04;
+  for (const Gripper* g : {&standard, &chamfered_cutout, &tilted}) {
+    const double opening = g->design.max_opening();
+    const FingerPair fine = g->finger_pair(opening), coarse = g->collision_pair(opening);
+    EXPECT_TRUE(coarse.X_GR.isApprox(fine.X_GR, 0) && coarse.X_GL.isApprox(fine.X_GL, 0));
+    for (const auto& [f, c] : {std::pair{&fine.right_F, &coarse.right_F}, std::pair{&fine.left_L, &coarse.left_L}}) {
+      EXPECT_TRUE(count_edges(*c).closed_manifold());
+      EXPECT_LT(c->triangle_count() * 10, f->triangle_count());
+      EXPECT_NEAR(signed_volume(*c), signed_volume(*f), 1e-12 * signed_volume(*f));
+      EXPECT_NEAR(c->surface_area(), f->surface_area(), 1e-12 * f->surface_area());
+      EXPECT_LT(on_surface(*f, *c), 1e-12);
+      EXPECT_LT(on_surface(*c, *f), 1e-12);
+    }
+  }
 }
 
 }  // namespace
