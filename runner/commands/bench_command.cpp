@@ -5,7 +5,8 @@
 //                  protocol (kinematic approach to 3 mm before contact, early end of the close and the hold).
 // With --mujoco / --ode (the reference peer programs, built by tests/bench/run_simulation_bench.sh)
 // each peer runs the same reference batch right after ours, and the ratio of means is printed (the peers print
-// only a mean).
+// only a mean). Ours and the peers run in turn for --rounds rounds; each figure is the median over the rounds, and a
+// ratio is taken within each round (the machine's speed drifts between minutes) before its median is printed.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +25,7 @@ namespace {
 
 struct BenchArgs {
   int grasps = 100;
+  int rounds = 3;
   std::string scenario = "all";
   std::string mujoco, ode;
   bool verbose = false;
@@ -42,26 +44,43 @@ double mean_ms(const std::vector<GraspRecord>& records) {
   return records.empty() ? 0 : sum / static_cast<double>(records.size());
 }
 
-void report(const char* name, const std::vector<GraspRecord>& records) {
-  std::vector<double> ms, steps, hull, creep;
+// One line per scenario: outcomes, steps, creep and penetration of the batch (the same in every round: the
+// simulation is deterministic), and the timing as the median over the rounds of each round's figure.
+void report(const char* name, const std::vector<std::vector<GraspRecord>>& rounds) {
+  const std::vector<GraspRecord>& records = rounds.front();
+  std::vector<double> steps, creep;
   std::map<std::string, int> outcomes;
   double penetration = 0;
   int success = 0;
   for (const auto& r : records) {
-    ms.push_back(r.wall_ms);
     steps.push_back(static_cast<double>(r.steps));
     outcomes[outcome_name(r.outcome)]++;
     if (r.outcome == Outcome::success) {
       ++success;
       creep.push_back(r.hold_creep);
-      hull.push_back(r.wrench_ms);
     }
     if (r.outcome != Outcome::unstable) penetration = std::max(penetration, r.max_penetration);
   }
+  std::vector<double> round_median, round_mean, round_hull;
+  for (const auto& batch : rounds) {
+    std::vector<double> ms, hull;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      ms.push_back(batch[i].wall_ms);
+      if (batch[i].outcome == Outcome::success) hull.push_back(batch[i].wrench_ms);
+      if (batch[i].outcome != records[i].outcome || batch[i].steps != records[i].steps)
+        std::fprintf(stderr, "warning: %s grasp %zu differs between rounds (%s, %zu steps, then %s, %zu steps)\n",
+                     name, i, outcome_name(records[i].outcome), records[i].steps, outcome_name(batch[i].outcome),
+                     batch[i].steps);
+    }
+    round_median.push_back(median(ms));
+    round_mean.push_back(mean_ms(batch));
+    round_hull.push_back(median(hull));
+  }
   std::printf("scenario=%s ms_per_grasp_median=%.1f ms_per_grasp_mean=%.1f wrench_hull_ms_median=%.1f success=%d/%zu "
-              "steps_median=%.0f creep_max_mm=%.4f penetration_max_mm=%.3f outcomes=",
-              name, median(ms), mean_ms(records), median(hull), success, records.size(), median(steps),
-              creep.empty() ? 0.0 : *std::max_element(creep.begin(), creep.end()) * 1e3, penetration * 1e3);
+              "steps_median=%.0f creep_max_mm=%.4f penetration_max_mm=%.3f rounds=%zu outcomes=",
+              name, median(round_median), median(round_mean), median(round_hull), success, records.size(),
+              median(steps), creep.empty() ? 0.0 : *std::max_element(creep.begin(), creep.end()) * 1e3,
+              penetration * 1e3, rounds.size());
   bool first = true;
   for (const auto& [k, v] : outcomes) {
     std::printf("%s%s:%d", first ? "" : ",", k.c_str(), v);
@@ -85,34 +104,53 @@ double run_peer(const std::string& program, int grasps) {
 }
 
 void run(const BenchArgs& args) {
+  const std::size_t rounds = static_cast<std::size_t>(args.rounds);
   if (args.scenario == "all" || args.scenario == "reference") {
     const ReferenceSetup ref = reference_setup();
     const GraspSimulator sim(ref.scene, ref.gripper, ref.settings, 10);
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> u(-1, 1);
-    std::vector<GraspRecord> records;
-    for (int k = 0; k < args.grasps; ++k) {
-      const double dx = k ? 0.003 * u(rng) : 0, dy = k ? 0.003 * u(rng) : 0, dz = k ? 0.005 * u(rng) : 0;
-      records.push_back(sim.simulate(reference_grasp(dx, dy, 0.03 + dz)));
-      if (args.verbose)
-        std::printf("  grasp %d: %s (%s) t=%.3f steps=%zu ms=%.1f\n", k, outcome_name(records.back().outcome),
-                    records.back().end_reason.c_str(), records.back().sim_time, records.back().steps,
-                    records.back().wall_ms);
+    const std::vector<std::pair<const char*, std::string>> peers = {{"mujoco", args.mujoco}, {"ode", args.ode}};
+    std::vector<std::vector<GraspRecord>> batches;
+    std::vector<std::vector<double>> peer_ms(peers.size());  // per peer, per round
+    // Ours and each peer in turn, round after round: this machine's speed drifts by tens of percent within minutes,
+    // and a ratio is only fair between figures taken in the same minute.
+    for (std::size_t round = 0; round < rounds; ++round) {
+      std::mt19937 rng(1);
+      std::uniform_real_distribution<double> u(-1, 1);
+      std::vector<GraspRecord>& records = batches.emplace_back();
+      for (int k = 0; k < args.grasps; ++k) {
+        const double dx = k ? 0.003 * u(rng) : 0, dy = k ? 0.003 * u(rng) : 0, dz = k ? 0.005 * u(rng) : 0;
+        records.push_back(sim.simulate(reference_grasp(dx, dy, 0.03 + dz)));
+        if (args.verbose && round == 0)
+          std::printf("  grasp %d: %s (%s) t=%.3f steps=%zu ms=%.1f\n", k, outcome_name(records.back().outcome),
+                      records.back().end_reason.c_str(), records.back().sim_time, records.back().steps,
+                      records.back().wall_ms);
+      }
+      for (std::size_t p = 0; p < peers.size(); ++p)
+        if (!peers[p].second.empty()) peer_ms[p].push_back(run_peer(peers[p].second, args.grasps));
     }
-    report("reference", records);
-    for (const auto& [name, program] : {std::pair{"mujoco", args.mujoco}, std::pair{"ode", args.ode}}) {
+    report("reference", batches);
+    for (std::size_t p = 0; p < peers.size(); ++p) {
+      const auto& [name, program] = peers[p];
       if (program.empty()) continue;
-      const double peer = run_peer(program, args.grasps);
-      // The peers simulate only; ours also takes each success's wrench hull, so the like-for-like ratio leaves it out.
-      double hull = 0;
-      for (const auto& r : records) hull += r.wrench_ms;
-      const double simulation = mean_ms(records) - hull / static_cast<double>(records.size());
-      if (peer > 0)
-        std::printf("peer=%s ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f "
-                    "ratio_without_wrench_hull=%.2f\n",
-                    name, peer, mean_ms(records), mean_ms(records) / peer, simulation / peer);
-      else
+      if (std::any_of(peer_ms[p].begin(), peer_ms[p].end(), [](double ms) { return !(ms > 0); })) {
         std::printf("peer=%s unavailable (%s did not run)\n", name, program.c_str());
+        continue;
+      }
+      // The peers simulate only; ours also takes each success's wrench hull, so the like-for-like ratio leaves it out.
+      std::vector<double> ratio, ratio_without_hull, ours;
+      for (std::size_t r = 0; r < rounds; ++r) {
+        double hull = 0;
+        for (const auto& rec : batches[r]) hull += rec.wrench_ms;
+        const double mean = mean_ms(batches[r]);
+        ours.push_back(mean);
+        ratio.push_back(mean / peer_ms[p][r]);
+        ratio_without_hull.push_back((mean - hull / static_cast<double>(batches[r].size())) / peer_ms[p][r]);
+      }
+      std::printf("peer=%s ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f ratio_min=%.2f "
+                  "ratio_max=%.2f ratio_without_wrench_hull=%.2f rounds=%zu\n",
+                  name, median(peer_ms[p]), median(ours), median(ratio),
+                  *std::min_element(ratio.begin(), ratio.end()), *std::max_element(ratio.begin(), ratio.end()),
+                  median(ratio_without_hull), rounds);
       std::fflush(stdout);
     }
   }
@@ -127,16 +165,19 @@ void run(const BenchArgs& args) {
     ps.target_count = static_cast<std::size_t>(args.grasps);
     const GraspPlan plan = plan_grasps(scene, gripper, task, ps);
     const GraspSimulator sim(scene, gripper, SimulationSettings{}, task.interference_limit);
-    std::vector<GraspRecord> records;
-    for (const auto& t : plan.filtered_targets) {
-      records.push_back(sim.simulate(scene.target.X_WO * t.X_OG));
-      if (args.verbose)
-        std::printf("  grasp %llu: %s (%s) close=%.3f lift=%.3f end=%.3f steps=%zu ms=%.1f\n",
-                    static_cast<unsigned long long>(t.index), outcome_name(records.back().outcome),
-                    records.back().end_reason.c_str(), records.back().close_start, records.back().lift_start,
-                    records.back().sim_time, records.back().steps, records.back().wall_ms);
+    std::vector<std::vector<GraspRecord>> batches;
+    for (std::size_t round = 0; round < rounds; ++round) {
+      std::vector<GraspRecord>& records = batches.emplace_back();
+      for (const auto& t : plan.filtered_targets) {
+        records.push_back(sim.simulate(scene.target.X_WO * t.X_OG));
+        if (args.verbose && round == 0)
+          std::printf("  grasp %llu: %s (%s) close=%.3f lift=%.3f end=%.3f steps=%zu ms=%.1f\n",
+                      static_cast<unsigned long long>(t.index), outcome_name(records.back().outcome),
+                      records.back().end_reason.c_str(), records.back().close_start, records.back().lift_start,
+                      records.back().sim_time, records.back().steps, records.back().wall_ms);
+      }
     }
-    report("rotorcap-side", records);
+    report("rotorcap-side", batches);
   }
 }
 
@@ -146,6 +187,10 @@ void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the grasp simulation on one core; print one line per scenario");
   cmd->add_option("-n,--grasps", args->grasps, "Grasps per scenario")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--rounds", args->rounds,
+                  "Times each batch (and each peer) runs, in turn; timings are the median over the rounds")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_option("--scenario", args->scenario, "all, reference or rotorcap-side")
       ->check(CLI::IsMember({"all", "reference", "rotorcap-side"}))
       ->capture_default_str();

@@ -68,7 +68,8 @@ TEST(Gripper, CollisionPairIsTheFingerSurfaceMeshedCoarsely) {
     for (const auto& p : points.vertices) {
       double d = INFINITY;
       for (const auto& f : surface.faces)
-        d = std::min(d, point_triangle_distance(p, surface.vertices[f[0]], surface.vertices[f[1]], surface.vertices[f[2]]));
+        d = std::min(d, point_triangle_distance(p, surface.vertices[f[0]], surface.vertices[f[1]],
+                                                surface.vertices[f[2]]));
       worst = std::max(worst, d);
     }
     return worst;

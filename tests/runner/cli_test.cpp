@@ -128,10 +128,12 @@ TEST(Cli, SimulateCountsEveryOutcome) {
 // The benchmark's reference batch: grasp 0 is the nominal reference grasp, which holds; a missing peer is reported,
 // not fatal.
 TEST(Cli, BenchPrintsOneLinePerScenarioAndSaysWhenAPeerIsMissing) {
-  const CommandResult r = run_gripperlab("bench -n 2 --scenario reference --mujoco /nonexistent/grasp_mj");
+  const CommandResult r = run_gripperlab("bench -n 2 --rounds 2 --scenario reference --mujoco /nonexistent/grasp_mj");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("scenario=reference ms_per_grasp_median="), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("success=2/2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rounds=2"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("differs between rounds"), std::string::npos) << r.err;  // deterministic
   EXPECT_NE(r.out.find("peer=mujoco unavailable"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("scenario=rotorcap-side"), std::string::npos) << r.out;
   const CommandResult bad = run_gripperlab("bench --scenario nowhere");
