@@ -232,7 +232,8 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
   {
     // Placed by closed_pair's frames, which the coarse pair shares.
     const FingerPair coarse = gripper.collision_pair(gripper.design.max_opening());
-    GLAB_ASSERT(coarse.X_GR.isApprox(shared->closed_pair.X_GR, 0) && coarse.X_GL.isApprox(shared->closed_pair.X_GL, 0));
+    GLAB_ASSERT(coarse.X_GR.matrix() == shared->closed_pair.X_GR.matrix() &&
+                coarse.X_GL.matrix() == shared->closed_pair.X_GL.matrix());
     shared->right_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(coarse.right_F));
     shared->left_shape = std::make_unique<CollisionShape>(CollisionShape::from_mesh(coarse.left_L));
   }

@@ -85,7 +85,7 @@ TEST(Gripper, CollisionPairIsTheFingerSurfaceMeshedCoarsely) {
   for (const Gripper* g : {&standard, &chamfered_cutout, &tilted}) {
     const double opening = g->design.max_opening();
     const FingerPair fine = g->finger_pair(opening), coarse = g->collision_pair(opening);
-    EXPECT_TRUE(coarse.X_GR.isApprox(fine.X_GR, 0) && coarse.X_GL.isApprox(fine.X_GL, 0));
+    EXPECT_TRUE(coarse.X_GR.matrix() == fine.X_GR.matrix() && coarse.X_GL.matrix() == fine.X_GL.matrix());
     for (const auto& [f, c] : {std::pair{&fine.right_F, &coarse.right_F}, std::pair{&fine.left_L, &coarse.left_L}}) {
       EXPECT_TRUE(count_edges(*c).closed_manifold());
       EXPECT_LT(c->triangle_count() * 10, f->triangle_count());
