@@ -444,11 +444,19 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
 
   double failed_at = -1;  // when the integrator threw: the state is then not to be read
   std::size_t steps_before_restart = 0;  // the integrator's count restarts when the fingers jump
+  auto steps_taken = [&] { return steps_before_restart + static_cast<std::size_t>(integ.getNumStepsTaken()); };
+  std::size_t phase = 0, phase_began = 0;  // the current phase (GraspRecord::phase_steps) and its first step
+  auto begin_phase = [&](std::size_t next) {
+    rec.phase_steps[phase] = steps_taken() - phase_began;
+    phase_began = steps_taken();
+    phase = next;
+  };
   auto finish = [&](Outcome o, const std::string& why) {
     rec.outcome = o;
     rec.end_reason = why;
     rec.sim_time = failed_at >= 0 ? failed_at : now().getTime();
-    rec.steps = steps_before_restart + static_cast<std::size_t>(integ.getNumStepsTaken());
+    rec.steps = steps_taken();
+    rec.phase_steps[phase] = rec.steps - phase_began;
     rec.max_penetration = contact->max_penetration();
     rec.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
     if (failed_at < 0) rec.object_displacement = (iso(target.getBodyTransform(now())).translation() - p_target0).norm();
@@ -549,6 +557,7 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   rec.X_GO_before = X_GO();
   // Close until the fingers stop (speed < 1 mm/s for 10 steps) or close_time runs out.
   cmd.close_start = now().getTime();
+  begin_phase(1);
   if (set.kinematic_close) {
     // The fingers close through free space at the ramp's speed: start them, moving at that speed, `approach_gap`
     // before the first contact of either with anything in front of them, as the approach does. Per finger and body,
@@ -619,10 +628,12 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   const Eigen::Isometry3d X_GO_closed = X_GO();
   // Lift, then hold until the object rests in the hand.
   path.lift_start = now().getTime();
+  begin_phase(2);
   rec.lift_start = path.lift_start;
   const double lift_end = path.lift_start + set.lift_height / set.lift_speed;
   rec.hold_start = lift_end;
   if (!run_until(lift_end, never)) return finish(stop_outcome, stop_reason);
+  begin_phase(3);
   // Creep is drift, not the elastic settling of the bristles when the lift stops: measured from 50 ms into the hold.
   Eigen::Isometry3d X_GO_settled = X_GO();
   bool settled_mark = false;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,9 @@ struct GraspRecord {
   double close_start = 0, lift_start = 0, hold_start = 0;  // s, when each phase began
   double sim_time = 0;
   std::size_t steps = 0;
+  // Of `steps`, those of each phase: settle and approach, close, lift, hold (sub-steps included). They sum to
+  // `steps`; a run that ended early has none in the phases it did not reach.
+  std::array<std::size_t, 4> phase_steps{};
   double wall_ms = 0;
   double wrench_ms = 0;  // of wall_ms, the wrench-space hull
   double max_penetration = 0;

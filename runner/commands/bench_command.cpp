@@ -8,6 +8,7 @@
 // only a mean). Ours and the peers run in turn for --rounds rounds; each figure is the median over the rounds, and a
 // ratio is taken within each round (the machine's speed drifts between minutes) before its median is printed.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -49,6 +50,7 @@ double mean_ms(const std::vector<GraspRecord>& records) {
 void report(const char* name, const std::vector<std::vector<GraspRecord>>& rounds) {
   const std::vector<GraspRecord>& records = rounds.front();
   std::vector<double> steps, creep;
+  std::array<std::vector<double>, 4> success_phase_steps;
   std::map<std::string, int> outcomes;
   double penetration = 0;
   int success = 0;
@@ -58,6 +60,7 @@ void report(const char* name, const std::vector<std::vector<GraspRecord>>& round
     if (r.outcome == Outcome::success) {
       ++success;
       creep.push_back(r.hold_creep);
+      for (std::size_t p = 0; p < 4; ++p) success_phase_steps[p].push_back(static_cast<double>(r.phase_steps[p]));
     }
     if (r.outcome != Outcome::unstable) penetration = std::max(penetration, r.max_penetration);
   }
@@ -77,10 +80,13 @@ void report(const char* name, const std::vector<std::vector<GraspRecord>>& round
     round_hull.push_back(median(hull));
   }
   std::printf("scenario=%s ms_per_grasp_median=%.1f ms_per_grasp_mean=%.1f wrench_hull_ms_median=%.1f success=%d/%zu "
-              "steps_median=%.0f creep_max_mm=%.4f penetration_max_mm=%.3f rounds=%zu outcomes=",
+              "steps_median=%.0f success_steps_median=approach:%.0f,close:%.0f,lift:%.0f,hold:%.0f creep_max_mm=%.4f "
+              "penetration_max_mm=%.3f rounds=%zu outcomes=",
               name, median(round_median), median(round_mean), median(round_hull), success, records.size(),
-              median(steps), creep.empty() ? 0.0 : *std::max_element(creep.begin(), creep.end()) * 1e3,
-              penetration * 1e3, rounds.size());
+              median(steps), median(success_phase_steps[0]), median(success_phase_steps[1]),
+              median(success_phase_steps[2]), median(success_phase_steps[3]),
+              creep.empty() ? 0.0 : *std::max_element(creep.begin(), creep.end()) * 1e3, penetration * 1e3,
+              rounds.size());
   bool first = true;
   for (const auto& [k, v] : outcomes) {
     std::printf("%s%s:%d", first ? "" : ",", k.c_str(), v);

@@ -111,6 +111,11 @@ nlohmann::json record_to_json(const GraspRecord& r) {
                       {"wrench_volume", r.wrench.volume},
                       {"sim_time_s", r.sim_time},
                       {"steps", r.steps},
+                      {"phase_steps",
+                       {{"approach", r.phase_steps[0]},
+                        {"close", r.phase_steps[1]},
+                        {"lift", r.phase_steps[2]},
+                        {"hold", r.phase_steps[3]}}},
                       {"wall_ms", r.wall_ms},
                       {"max_penetration_m", r.max_penetration}};
   for (std::size_t c = 0; c < r.object_contacts.size(); ++c)
@@ -219,6 +224,10 @@ GraspRecord record_from_json(const nlohmann::json& j) {
   r.wrench.volume = j.at("wrench_volume");
   r.sim_time = j.at("sim_time_s");
   r.steps = j.at("steps");
+  if (j.contains("phase_steps")) {  // records cached before it was recorded lack it (a diagnostic, not a result)
+    const auto& ps = j.at("phase_steps");
+    r.phase_steps = {ps.at("approach"), ps.at("close"), ps.at("lift"), ps.at("hold")};
+  }
   r.max_penetration = j.at("max_penetration_m");
   return r;
 }

@@ -123,6 +123,7 @@ TEST(Cli, SimulateCountsEveryOutcome) {
   ASSERT_EQ(records.size(), 3u);
   EXPECT_TRUE(records[0].contains("X_GO_after"));
   EXPECT_TRUE(records[0].contains("wrench_epsilon"));
+  EXPECT_TRUE(records[0].contains("phase_steps"));
 }
 
 // The benchmark's reference batch: grasp 0 is the nominal reference grasp, which holds; a missing peer is reported,
@@ -133,6 +134,7 @@ TEST(Cli, BenchPrintsOneLinePerScenarioAndSaysWhenAPeerIsMissing) {
   EXPECT_NE(r.out.find("scenario=reference ms_per_grasp_median="), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("success=2/2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("rounds=2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" success_steps_median=approach:"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("differs between rounds"), std::string::npos) << r.err;  // deterministic
   EXPECT_NE(r.out.find("peer=mujoco unavailable"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("scenario=rotorcap-side"), std::string::npos) << r.out;

@@ -41,6 +41,18 @@ TEST(GraspSimulator, ReferenceGraspHoldsInForceBalance) {
   EXPECT_NEAR(total.z() / (0.1 * 9.81), 1.0, 0.02);
   EXPECT_LT(total.head<2>().norm(), 0.02 * 0.1 * 9.81);
   EXPECT_GT(r.wrench.epsilon, 0.0);  // pad contacts on both sides resist every wrench
+  // The full script's phases: each takes at least its duration in whole steps (sub-steps only add), and together
+  // they are every step taken.
+  const double settle_and_approach = ref.settings.settle_time + ref.settings.standoff / ref.settings.approach_speed +
+                                     ref.settings.dwell_time;
+  const double durations[4] = {settle_and_approach, ref.settings.close_time,
+                               ref.settings.lift_height / ref.settings.lift_speed, ref.settings.hold_time};
+  std::size_t sum = 0;
+  for (int p = 0; p < 4; ++p) {
+    EXPECT_GE(r.phase_steps[p], static_cast<std::size_t>(durations[p] / ref.settings.step - 1)) << "phase " << p;
+    sum += r.phase_steps[p];
+  }
+  EXPECT_EQ(sum, r.steps);
 }
 
 // Two fingers of force F hold a weight m g by friction when 2 mu F exceeds it: hold at 1.2 m g, drop at 0.8 m g.
@@ -65,6 +77,9 @@ TEST(GraspSimulator, EmptyAirIsMissed) {
   const GraspRecord r = ref.run(Reference::side_grasp(0.2));  // well above the 60 mm cylinder
   EXPECT_EQ(r.outcome, Outcome::missed) << r.end_reason;
   EXPECT_LT(r.sim_time, 0.8);  // it ends after the close, without lifting
+  EXPECT_GT(r.phase_steps[1], 0u);
+  EXPECT_EQ(r.phase_steps[2] + r.phase_steps[3], 0u);
+  EXPECT_EQ(r.phase_steps[0] + r.phase_steps[1], r.steps);
 }
 
 // Left alone on the table for over a second (the gripper grasps the air above it), the object drifts < 0.1 mm.
