@@ -66,7 +66,7 @@ struct GraspRecord {
   double close_start = 0, lift_start = 0, hold_start = 0;  // s, when each phase began
   double sim_time = 0;
   std::size_t steps = 0;
-  // Of `steps`, those of each phase: settle and approach, close, lift, hold (sub-steps included). They sum to
+  // Of `steps`, those of each phase: settle, approach and dwell; close; lift; hold (sub-steps included). They sum to
   // `steps`; a run that ended early has none in the phases it did not reach.
   std::array<std::size_t, 4> phase_steps{};
   double wall_ms = 0;
