@@ -7,10 +7,17 @@ find_package(Threads REQUIRED)
 # sim includes Simbody, so the rest of the project stays C++20.
 add_library(sim_simbody OBJECT
   grasp_simulator.cpp
-  detail/contact_forces.cpp)
+  detail/contact_forces.cpp
+  detail/semi_explicit_euler.cpp)
 set_target_properties(sim_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sim_simbody PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_simbody PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon gripperlab_warnings)
+# The direct step writes q, u and t through State's inline setters, which reach Simbody's cache bookkeeping
+# (CacheEntryInfo), whose layout has extra members unless NDEBUG is defined. Debian 12 builds Simbody without NDEBUG,
+# and the executable's copy of such an inline function replaces the library's at run time: compiled with NDEBUG it
+# walks the library's objects with the wrong layout and crashes. So this one file, which has no other inline
+# Simbody or Eigen code in hot loops, is compiled as the library was.
+set_source_files_properties(detail/semi_explicit_euler.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 
 add_library(sim
   grasp_filter.cpp

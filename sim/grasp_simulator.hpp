@@ -23,8 +23,14 @@ namespace glab {
 enum class Outcome { success, missed, dropped, slipped, collision, interference, unstable };
 const char* outcome_name(Outcome o);
 
+// How a step is taken. Both are Simbody's semi-explicit Euler and give the same states to the bit; `direct` does
+// the step's arithmetic through Simbody's public calls without the integrator's bookkeeping (about 1.2x faster a
+// grasp; sim/detail/semi_explicit_euler.hpp), `simbody_integrator` calls SemiExplicitEulerIntegrator::stepTo.
+enum class Stepper { direct, simbody_integrator };
+
 struct SimulationSettings {
   double step = 0.5e-3;           // s
+  Stepper stepper = Stepper::direct;
   double settle_time = 0.0;       // s at rest before the approach (the reference script: 0.05)
   double standoff = 0.3;          // m back along the approach where the path starts
   double approach_speed = 0.24;   // m/s, the robot's

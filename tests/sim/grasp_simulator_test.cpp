@@ -195,6 +195,47 @@ TEST(GraspSimulator, VGrooveCentresAnOffCentreCylinderAndFlatFingersDoNot) {
   }
 }
 
+// The direct step (sim/detail/semi_explicit_euler.hpp) is Simbody's SemiExplicitEulerIntegrator without its
+// bookkeeping: every record field must match the integrator's to the bit, over a run with the kinematic jumps (each
+// restarts the integration) and over one whose stiff moulded contact is sub-stepped.
+TEST(GraspSimulator, DirectStepIsSimbodysSemiExplicitEulerBitForBit) {
+  for (const bool molded : {false, true}) {
+    Reference ref;
+    ref.settings.kinematic_close = true;  // GripperLab's own protocol: the fingers jump, the integration restarts
+    ref.settings.early_stop = true;
+    ref.settings.hold_time = 0.15;
+    const Eigen::Isometry3d X_WG = Reference::side_grasp();
+    if (molded)
+      ref.gripper.custom_fingers = std::make_shared<const CustomFingers>(molded_fingers(
+          ref.gripper.design, *ref.scene.target.mesh, ref.scene.target.X_WO.inverse() * X_WG, 0.01));
+    GraspRecord r[2];
+    for (const Stepper stepper : {Stepper::direct, Stepper::simbody_integrator}) {
+      ref.settings.stepper = stepper;
+      r[stepper == Stepper::direct ? 0 : 1] = ref.run(X_WG);
+    }
+    const std::string which = molded ? "moulded fingers" : "box fingers";
+    ASSERT_EQ(r[0].outcome, Outcome::success) << which << ": " << r[0].end_reason;
+    EXPECT_EQ(r[0].outcome, r[1].outcome) << which;
+    EXPECT_EQ(r[0].end_reason, r[1].end_reason) << which;
+    EXPECT_EQ(r[0].steps, r[1].steps) << which;
+    EXPECT_EQ(r[0].phase_steps, r[1].phase_steps) << which;
+    EXPECT_EQ(r[0].sim_time, r[1].sim_time) << which;
+    EXPECT_EQ(r[0].close_start, r[1].close_start) << which;
+    EXPECT_TRUE(r[0].X_GO_before.matrix() == r[1].X_GO_before.matrix()) << which;
+    EXPECT_TRUE(r[0].X_GO_after.matrix() == r[1].X_GO_after.matrix()) << which;
+    EXPECT_EQ(r[0].max_penetration, r[1].max_penetration) << which;
+    EXPECT_EQ(r[0].hold_creep, r[1].hold_creep) << which;
+    EXPECT_EQ(r[0].wrench.epsilon, r[1].wrench.epsilon) << which;
+    EXPECT_EQ(r[0].wrench.volume, r[1].wrench.volume) << which;
+    ASSERT_EQ(r[0].object_contacts.size(), r[1].object_contacts.size()) << which;
+    for (std::size_t i = 0; i < r[0].object_contacts.size(); ++i)
+      EXPECT_TRUE(r[0].object_contacts[i].force_W == r[1].object_contacts[i].force_W) << which << ", contact " << i;
+    if (molded) {
+      EXPECT_GT(r[0].steps, r[0].sim_time / ref.settings.step + 10) << "no sub-steps: not the stiff case";
+    }
+  }
+}
+
 // Results do not depend on the thread count: bit-identical records for 1 and 2 threads.
 TEST(GraspSimulator, BatchIsBitIdenticalForAnyThreadCount) {
   Reference ref;

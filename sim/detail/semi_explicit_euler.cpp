@@ -1,0 +1,65 @@
+#include "sim/detail/semi_explicit_euler.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+
+namespace {
+
+// The options SemiExplicitEulerIntegrator projects with during a step: its constraint tolerance, local only, no
+// exception (a failure is reported instead), projection only when the error exceeds the tolerance.
+SimTK::ProjectOptions step_projection(double tolerance) {
+  SimTK::ProjectOptions options;
+  options.setRequiredAccuracy(tolerance);
+  options.setProjectionLimit(SimTK::Infinity);
+  options.setOption(SimTK::ProjectOptions::LocalOnly);
+  options.setOption(SimTK::ProjectOptions::DontThrow);
+  return options;
+}
+
+}  // namespace
+
+void SemiExplicitEulerStep::step_to(double t1) {
+  SimTK::State& s = integrator_.updAdvancedState();
+  // The forces (and the contact anchors they propose) are evaluated here, at the start of the step, after the caller
+  // has committed the previous step's anchors, as the integrator does.
+  system_.realize(s, SimTK::Stage::Acceleration);
+  GLAB_ASSERT(s.getNZ() == 0);  // no auxiliary states: their update is not taken
+  const double t0 = s.getTime(), h = t1 - t0;
+  GLAB_ASSERT(h > 0);
+  const SimTK::Vector& q0 = s.getQ();
+  const SimTK::Vector& u0 = s.getU();
+  const SimTK::Vector& udot0 = s.getUDot();
+  const int nq = s.getNQ(), nu = s.getNU();
+  u1_.resize(nu);
+  qdot_.resize(nq);
+  q1_.resize(nq);
+  for (int i = 0; i < nu; ++i) u1_[i] = u0[i] + h * udot0[i];
+  // qdot = N(q0) u1 while the state still holds q0 at Position stage. The prescribed mobilities' u are not yet
+  // those of t1, but N is block diagonal per mobilizer and their q are prescribed at t1 below.
+  system_.multiplyByN(s, u1_, qdot_);
+  for (int i = 0; i < nq; ++i) q1_[i] = q0[i] + h * qdot_[i];
+  s.updTime() = t1;
+  s.updQ() = q1_;
+  s.updU() = u1_;
+  system_.realize(s, SimTK::Stage::Time);
+  system_.prescribeQ(s);
+  system_.realize(s, SimTK::Stage::Position);
+  system_.prescribeU(s);
+  const SimTK::ProjectOptions options = step_projection(integrator_.getConstraintToleranceInUse());
+  SimTK::ProjectResults results;
+  system_.projectQ(s, no_error_estimate_, options, results);
+  if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
+    throw std::runtime_error("the position projection failed at t = " + std::to_string(t1) + " s");
+  system_.prescribeU(s);
+  system_.realize(s, SimTK::Stage::Velocity);
+  results.clear();
+  system_.projectU(s, no_error_estimate_, options, results);
+  if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
+    throw std::runtime_error("the velocity projection failed at t = " + std::to_string(t1) + " s");
+}
+
+}  // namespace glab

@@ -1,0 +1,38 @@
+// Internal to sim: the step of Simbody's SemiExplicitEulerIntegrator, taken directly on its advanced state.
+// Compiled as C++17 with the other Simbody users.
+//
+// Simbody's fixed-step SemiExplicitEulerIntegrator takes, per step, u1 = u0 + h udot0 and q1 = q0 + h N(q0) u1,
+// applies the prescribed motion at t1, projects q and u when their constraint errors (here: the quaternions' norms)
+// exceed its tolerance, and leaves the new state realized through Velocity: its forces are evaluated when the next
+// step starts. Around that it spends as much again on
+// bookkeeping this simulator does not use: copies of the previous state and its derivatives, an extra position
+// realization at the old q and new time (only to prescribe velocities that the new time then overwrites), event
+// witness scans and step-size control. This step does the same arithmetic, through the same Simbody calls (its
+// forward dynamics, prescribeQ/U, projectQ/U with the integrator's own tolerance and options), without the rest: the
+// states it produces are bit for bit those of SemiExplicitEulerIntegrator::stepTo (a test checks a whole grasp).
+// It relies on what holds for the grasp systems: no events, no auxiliary (z) states, and prescribed motions that
+// depend on time only.
+#pragma once
+
+#include <Simbody.h>
+
+namespace glab {
+
+class SemiExplicitEulerStep {
+ public:
+  // `integrator` was initialized on `system`; its advanced state is the one stepped. Its initialization (realize,
+  // prescribe, project) is still used to start and restart runs.
+  SemiExplicitEulerStep(const SimTK::System& system, SimTK::Integrator& integrator)
+      : system_(system), integrator_(integrator) {}
+
+  // Advances the integrator's advanced state to time t1 > its time, as one step; it is left realized through Velocity.
+  // Throws what Simbody's realizations throw, and std::runtime_error when a projection fails.
+  void step_to(double t1);
+
+ private:
+  const SimTK::System& system_;
+  SimTK::Integrator& integrator_;
+  SimTK::Vector u1_, qdot_, q1_, no_error_estimate_;  // kept between steps: no allocation per step
+};
+
+}  // namespace glab
