@@ -425,31 +425,23 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
 
   SimTK::SemiExplicitEulerIntegrator integ(system, set.step);
   integ.setAllowInterpolation(false);  // sub-steps must be real steps, not interpolated states
-  const Stepper stepper = set.stepper;
   SemiExplicitEulerStep direct_step(system, integ);
-  std::size_t direct_steps = 0;  // since the integrator's last initialization, as its own count
+  std::size_t steps_done = 0;  // of the whole run, sub-steps included
   // Starts (and restarts) the integration at `s`. The integrator's first stepTo() after an initialization only
   // reports the start of a continuous interval, without stepping: it is taken here, so that every step() advances.
   auto restart = [&](const SimTK::State& s) {
     integ.initialize(s);
-    direct_steps = 0;
-    if (stepper == Stepper::simbody_integrator) {
+    if (set.stepper == Stepper::simbody_integrator) {
       const double t = integ.getState().getTime();
       integ.stepTo(t);
       GLAB_ASSERT(integ.getState().getTime() == t && integ.getNumStepsTaken() == 0);
     }
   };
   restart(state);
-  auto steps_since_start = [&] {
-    return stepper == Stepper::direct ? direct_steps : static_cast<std::size_t>(integ.getNumStepsTaken());
-  };
   auto advance_to = [&](double t1) {
-    if (stepper == Stepper::direct) {
-      direct_step.step_to(t1);
-      ++direct_steps;
-    } else {
-      integ.stepTo(t1);
-    }
+    if (set.stepper == Stepper::direct) direct_step.step_to(t1);
+    else integ.stepTo(t1);
+    ++steps_done;
   };
   auto now = [&]() -> const SimTK::State& { return integ.getState(); };
   // The object in the gripper frame, shifted by the fingers' common sideways offset: slip is measured against the
@@ -469,8 +461,7 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   const double z_target0 = p_target0.z();
 
   double failed_at = -1;  // when the integrator threw: the state is then not to be read
-  std::size_t steps_before_restart = 0;  // the integrator's count restarts when the fingers jump
-  auto steps_taken = [&] { return steps_before_restart + steps_since_start(); };
+  auto steps_taken = [&] { return steps_done; };
   std::size_t phase = 0, phase_began = 0;  // the current phase (GraspRecord::phase_steps) and its first step
   auto begin_phase = [&](std::size_t next) {
     rec.phase_steps[phase] = steps_taken() - phase_began;
@@ -627,7 +618,6 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
       right.setOneU(s, SimTK::MobilizerUIndex(0), -set.close_speed);
       left.setOneU(s, SimTK::MobilizerUIndex(0), -set.close_speed);
       cmd.open = std::max(qr, ql) - travel;
-      steps_before_restart += steps_since_start();
       restart(s);
       contact->commit(now());
     }

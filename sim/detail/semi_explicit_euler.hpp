@@ -4,10 +4,9 @@
 // Simbody's fixed-step SemiExplicitEulerIntegrator takes, per step, u1 = u0 + h udot0 and q1 = q0 + h N(q0) u1,
 // applies the prescribed motion at t1, projects q and u when their constraint errors (here: the quaternions' norms)
 // exceed its tolerance, and leaves the new state realized through Velocity: its forces are evaluated when the next
-// step starts. Around that it spends as much again on
-// bookkeeping this simulator does not use: copies of the previous state and its derivatives, an extra position
-// realization at the old q and new time (only to prescribe velocities that the new time then overwrites), event
-// witness scans and step-size control. This step does the same arithmetic, through the same Simbody calls (its
+// step starts. Around that it does bookkeeping this simulator does not use (a tenth of a grasp's instructions):
+// copies of the previous state and its derivatives, an extra position realization at the old q and new time (only
+// to prescribe velocities that the new time then overwrites), event witness scans and step-size control. This step does the same arithmetic, through the same Simbody calls (its
 // forward dynamics, prescribeQ/U, projectQ/U with the integrator's own tolerance and options), without the rest: the
 // states it produces are bit for bit those of SemiExplicitEulerIntegrator::stepTo (a test checks a whole grasp).
 // It relies on what holds for the grasp systems: no events, no auxiliary (z) states, and prescribed motions that
