@@ -8,7 +8,8 @@ find_package(Threads REQUIRED)
 add_library(sim_simbody OBJECT
   grasp_simulator.cpp
   detail/contact_forces.cpp
-  detail/semi_explicit_euler.cpp)
+  detail/semi_explicit_euler.cpp
+  detail/small_inverse.cpp)
 set_target_properties(sim_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sim_simbody PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_simbody PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon gripperlab_warnings)
@@ -18,6 +19,9 @@ target_link_libraries(sim_simbody PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath S
 # walks the library's objects with the wrong layout and crashes. So this one file, which has no other inline
 # Simbody or Eigen code in hot loops, is compiled as the library was.
 set_source_files_properties(detail/semi_explicit_euler.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+# The 6x6 inverse that replaces Simbody's LAPACK calls (detail/small_inverse.hpp) must round as reference LAPACK does:
+# no fused multiply-adds, whatever -march a build is given.
+set_source_files_properties(detail/small_inverse.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 add_library(sim
   grasp_filter.cpp
@@ -30,3 +34,7 @@ add_library(sim
   $<TARGET_OBJECTS:sim_simbody>)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC geometry PRIVATE Qhull::qhull_r SimTKsimbody SimTKmath SimTKcommon Threads::Threads gripperlab_warnings)
+# Nothing in sim calls the 6x6 inverse by name (Simbody's library does, through its symbol table), so a static link
+# would leave its object out: every program that links sim is made to include it.
+target_link_options(sim INTERFACE
+  "LINKER:--undefined=_ZN5SimTK13lapackInverseILi6EdLi6ELi1EEENS_3MatIXT_EXT_ET0_XT1_EXT2_EE7TInvertERKS3_")

@@ -42,6 +42,12 @@ gripperlab_test(sim_tests
   sim/quality_indices_test.cpp
   sim/evaluation_test.cpp)
 
+# Tests of sim's Simbody internals include Simbody, so they are compiled as C++17 like them (sim/CMakeLists.txt).
+set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
+gripperlab_test(sim_simbody_tests
+  sim/detail/small_inverse_test.cpp)
+set_target_properties(sim_simbody_tests PROPERTIES CXX_STANDARD 17)
+
 set(GRIPPERLAB_TEST_LIBS report)
 gripperlab_test(report_tests
   report/results_db_test.cpp

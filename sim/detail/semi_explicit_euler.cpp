@@ -37,11 +37,22 @@ void SemiExplicitEulerStep::step_to(double t1) {
   u1_.resize(nu);
   qdot_.resize(nq);
   q1_.resize(nq);
-  for (int i = 0; i < nu; ++i) u1_[i] = u0[i] + h * udot0[i];
+  // Element loops on the raw arrays: Vector's operator[] is an out-of-line call in Simbody's library.
+  GLAB_ASSERT(q0.hasContiguousData() && u0.hasContiguousData() && udot0.hasContiguousData() &&
+              u1_.hasContiguousData() && qdot_.hasContiguousData() && q1_.hasContiguousData());
+  {
+    const double *u0p = u0.getContiguousScalarData(), *udot0p = udot0.getContiguousScalarData();
+    double* u1p = u1_.updContiguousScalarData();
+    for (int i = 0; i < nu; ++i) u1p[i] = u0p[i] + h * udot0p[i];
+  }
   // qdot = N(q0) u1 while the state still holds q0 at Position stage. The prescribed mobilities' u are not yet
   // those of t1, but N is block diagonal per mobilizer and their q are prescribed at t1 below.
   system_.multiplyByN(s, u1_, qdot_);
-  for (int i = 0; i < nq; ++i) q1_[i] = q0[i] + h * qdot_[i];
+  {
+    const double *q0p = q0.getContiguousScalarData(), *qdotp = qdot_.getContiguousScalarData();
+    double* q1p = q1_.updContiguousScalarData();
+    for (int i = 0; i < nq; ++i) q1p[i] = q0p[i] + h * qdotp[i];
+  }
   s.updTime() = t1;
   s.updQ() = q1_;
   s.updU() = u1_;
