@@ -14,7 +14,7 @@ double& at(double* a, int i, int j) { return a[i + kLd * j]; }
 
 thread_local std::uint64_t calls = 0;
 
-// dlaswp: row interchanges k1..k2-1 of ipiv applied to n columns.
+// dlaswp: row interchanges k1..k2-1 of ipiv applied to N columns.
 template <int N>
 void laswp(double* a, int k1, int k2, const int* ipiv) {
   for (int i = k1; i < k2; ++i)
