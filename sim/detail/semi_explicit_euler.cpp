@@ -65,12 +65,16 @@ void SemiExplicitEulerStep::step_to(double t1) {
   system_.projectQ(s, no_error_estimate_, options, results);
   if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
     throw std::runtime_error("the position projection failed at t = " + std::to_string(t1) + " s");
-  system_.prescribeU(s);
+  // The integrator prescribes u again here, after the position projection; the prescribed motions depend on time
+  // only (a premise of this step, see the header), so the values written above stand and this call is not repeated.
   system_.realize(s, SimTK::Stage::Velocity);
-  results.clear();
-  system_.projectU(s, no_error_estimate_, options, results);
-  if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
-    throw std::runtime_error("the velocity projection failed at t = " + std::to_string(t1) + " s");
+  // Without velocity constraints (quaternions constrain positions only) the velocity projection has nothing to do.
+  if (s.getNUErr() > 0) {
+    results.clear();
+    system_.projectU(s, no_error_estimate_, options, results);
+    if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
+      throw std::runtime_error("the velocity projection failed at t = " + std::to_string(t1) + " s");
+  }
 }
 
 }  // namespace glab

@@ -6,9 +6,12 @@
 // exceed its tolerance, and leaves the new state realized through Velocity: its forces are evaluated when the next
 // step starts. Around that it does bookkeeping this simulator does not use (a tenth of a grasp's instructions):
 // copies of the previous state and its derivatives, an extra position realization at the old q and new time (only
-// to prescribe velocities that the new time then overwrites), event witness scans and step-size control. This step does the same arithmetic, through the same Simbody calls (its
-// forward dynamics, prescribeQ/U, projectQ/U with the integrator's own tolerance and options), without the rest: the
-// states it produces are bit for bit those of SemiExplicitEulerIntegrator::stepTo (a test checks a whole grasp).
+// to prescribe velocities that the new time then overwrites), event witness scans and step-size control. This step
+// does the same arithmetic, through the same Simbody calls (its forward dynamics, prescribeQ/U, projectQ/U with the
+// integrator's own tolerance and options), without the rest: the states it produces are bit for bit those of
+// SemiExplicitEulerIntegrator::stepTo (a test checks a whole grasp). Two of the integrator's calls are left out
+// because they cannot change the state here: prescribing u a second time after the position projection, and the
+// velocity projection when there are no velocity constraints.
 // It relies on what holds for the grasp systems: no events, no auxiliary (z) states, and prescribed motions that
 // depend on time only.
 #pragma once
