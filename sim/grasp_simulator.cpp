@@ -115,6 +115,42 @@ class BaseMotion : public SimTK::Motion::Custom::Implementation {
   const BasePath* path_;
 };
 
+// Gravity on every body, as SimTK::Force::Gravity computes it (the same expressions, so the same bits: each body's
+// weight m g at its centre of mass, as a spatial force about its origin), without that element's per-step cost
+// (a lazily validated cache read through dynamic casts; 6,300 instructions a step, ~2 % of a grasp). It must be
+// the system's first force element, where Force::Gravity was, so the body forces are summed in the same order.
+class BodyWeights : public SimTK::Force::Custom::Implementation {
+ public:
+  BodyWeights(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Vec3& gravity) : matter_(matter), gravity_(gravity) {}
+  void realizeTopology(SimTK::State&) const override {
+    bodies_.clear();
+    for (SimTK::MobilizedBodyIndex b(1); b < matter_.getNumBodies(); ++b) {
+      const SimTK::MobilizedBody& mobod = matter_.getMobilizedBody(b);
+      const SimTK::MassProperties& mp = mobod.getBody().getDefaultRigidBodyMassProperties();
+      bodies_.push_back({&mobod, mp.getMass(), mp.getMassCenter()});
+    }
+  }
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override {
+    for (const Weighed& b : bodies_) {
+      const SimTK::Vec3 p_CB_G = b.mobod->getBodyTransform(s).R() * b.com_B;
+      const SimTK::Vec3 F_CB_G = b.mass * gravity_;
+      body_forces[b.mobod->getMobilizedBodyIndex()] += SimTK::SpatialVec(p_CB_G % F_CB_G, F_CB_G);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  struct Weighed {
+    const SimTK::MobilizedBody* mobod;
+    double mass;
+    SimTK::Vec3 com_B;
+  };
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  SimTK::Vec3 gravity_;
+  mutable std::vector<Weighed> bodies_;  // filled when the topology is realized, once every body exists
+};
+
 // Both fingers: position servo on a closing ramp, saturated at the force limit; the sideways mode damped.
 struct ServoCommand {
   double close_start = INFINITY;
@@ -341,7 +377,8 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
-  SimTK::Force::Gravity gravity(forces, matter, -SimTK::ZAxis, 9.81);
+  // g times the down direction, as Force::Gravity(forces, matter, -ZAxis, 9.81) forms it.
+  SimTK::Force::Custom gravity(forces, new BodyWeights(matter, 9.81 * SimTK::UnitVec3(-SimTK::ZAxis)));
   matter.setShowDefaultGeometry(false);
 
   SimTK::Body::Rigid target_body(mass_properties(*scene.target.mesh, scene.target.mass));
