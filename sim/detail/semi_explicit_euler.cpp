@@ -22,6 +22,43 @@ SimTK::ProjectOptions step_projection(double tolerance) {
 
 }  // namespace
 
+void SemiExplicitEulerStep::find_mobilities(const SimTK::State& s) {
+  mobilities_known_ = true;
+  mobilities_direct_ = true;
+  mobilities_.clear();
+  int covered = 0;
+  const SimTK::SimbodyMatterSubsystem& matter = SimTK::MultibodySystem::downcast(system_).getMatterSubsystem();
+  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& mobod = matter.getMobilizedBody(b);
+    const int nq = mobod.getNumQ(s), nu = mobod.getNumU(s);
+    if (nq == 0 && nu == 0) continue;  // welded
+    const bool identity = (SimTK::MobilizedBody::Slider::isInstanceOf(mobod) ||
+                           SimTK::MobilizedBody::Translation::isInstanceOf(mobod)) && nq == nu;
+    const bool quaternion_free = SimTK::MobilizedBody::Free::isInstanceOf(mobod) && nq == 7 && nu == 6;
+    if (!identity && !quaternion_free) {
+      mobilities_direct_ = false;
+      return;
+    }
+    mobilities_.push_back({mobod.getFirstQIndex(s), mobod.getFirstUIndex(s), nq});
+    covered += nq;
+  }
+  GLAB_ASSERT(covered == s.getNQ());  // every q has its mobilizer's rate
+}
+
+void SemiExplicitEulerStep::multiply_by_n(const SimTK::State& s, const double* u, double* qdot) const {
+  const double* q = s.getQ().getContiguousScalarData();
+  for (const Mobility& m : mobilities_) {
+    if (m.nq == 7) {
+      // As Simbody's free mobilizer: N of the unnormalized quaternion times the angular velocity, then v as is.
+      SimTK::Vec4::updAs(qdot + m.q) =
+          SimTK::Rotation::calcUnnormalizedNForQuaternion(SimTK::Vec4::getAs(q + m.q)) * SimTK::Vec3::getAs(u + m.u);
+      SimTK::Vec3::updAs(qdot + m.q + 4) = SimTK::Vec3::getAs(u + m.u + 3);
+    } else {
+      for (int i = 0; i < m.nq; ++i) qdot[m.q + i] = u[m.u + i];
+    }
+  }
+}
+
 void SemiExplicitEulerStep::step_to(double t1) {
   SimTK::State& s = integrator_.updAdvancedState();
   // The forces (and the contact anchors they propose) are evaluated here, at the start of the step, after the caller
@@ -47,7 +84,9 @@ void SemiExplicitEulerStep::step_to(double t1) {
   }
   // qdot = N(q0) u1 while the state still holds q0 at Position stage. The prescribed mobilities' u are not yet
   // those of t1, but N is block diagonal per mobilizer and their q are prescribed at t1 below.
-  system_.multiplyByN(s, u1_, qdot_);
+  if (!mobilities_known_) find_mobilities(s);
+  if (mobilities_direct_) multiply_by_n(s, u1_.getContiguousScalarData(), qdot_.updContiguousScalarData());
+  else system_.multiplyByN(s, u1_, qdot_);
   {
     const double *q0p = q0.getContiguousScalarData(), *qdotp = qdot_.getContiguousScalarData();
     double* q1p = q1_.updContiguousScalarData();

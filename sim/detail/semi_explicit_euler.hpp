@@ -18,6 +18,8 @@
 
 #include <Simbody.h>
 
+#include <vector>
+
 namespace glab {
 
 class SemiExplicitEulerStep {
@@ -32,9 +34,21 @@ class SemiExplicitEulerStep {
   void step_to(double t1);
 
  private:
+  // qdot = N(q) u per mobilizer, for the mobilizers of the grasp systems: sliders and translations (qdot = u) and
+  // free bodies with quaternions (Simbody's own N of the quaternion, the same expression, so the same bits). It
+  // saves the per-step cost of System::multiplyByN (a state digest filled through dynamic casts); with any other
+  // mobilizer in the system, that is called instead.
+  struct Mobility {
+    int q, u, nq;  // first q and u, and the number of q (nq 7: a free body's quaternion and translation)
+  };
+  void find_mobilities(const SimTK::State& s);
+  void multiply_by_n(const SimTK::State& s, const double* u, double* qdot) const;
+
   const SimTK::System& system_;
   SimTK::Integrator& integrator_;
   SimTK::Vector u1_, qdot_, q1_, no_error_estimate_;  // kept between steps: no allocation per step
+  std::vector<Mobility> mobilities_;
+  bool mobilities_known_ = false, mobilities_direct_ = false;
 };
 
 }  // namespace glab
