@@ -158,9 +158,12 @@ struct ServoCommand {
 };
 class FingerServo : public SimTK::Force::Custom::Implementation {
  public:
+  // The joint stops at [s_min, s_max] are Force::MobilityLinearStop's law (stiffness 1e5 N/m, dissipation 1 s/m),
+  // computed here and applied before the servo, as those elements, created just before this one, were; without their
+  // per-step cost (two force elements reading their parameters through the state's cache).
   FingerServo(const SimTK::MobilizedBody& right, const SimTK::MobilizedBody& left, double force_limit,
-              const ServoCommand* cmd)
-      : right_(right), left_(left), limit_(force_limit), cmd_(cmd) {}
+              const ServoCommand* cmd, double s_min, double s_max)
+      : right_(right), left_(left), limit_(force_limit), cmd_(cmd), s_min_(s_min), s_max_(s_max) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility) const override {
     const double t = s.getTime();
@@ -178,6 +181,18 @@ class FingerServo : public SimTK::Force::Custom::Implementation {
     auto servo = [&](double q, double u) {
       return std::clamp(kKp * (target - q) + kKv * (target_v - u), -limit_, limit_);
     };
+    // MobilityLinearStop: beyond a bound, k x (1 +- d qdot), only ever pushing back; qdot = u on a slider.
+    auto stop = [&](const SimTK::MobilizedBody& finger, double q, double u) {
+      if (q > s_max_) {
+        const double x = q - s_max_, fraw = kStopK * x * (1 + kStopD * u);
+        finger.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), std::min(0.0, -fraw), mobility);
+      } else if (q < s_min_) {
+        const double x = q - s_min_, fraw = kStopK * x * (1 - kStopD * u);
+        finger.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), std::max(0.0, -fraw), mobility);
+      }
+    };
+    stop(right_, qr, ur);
+    stop(left_, ql, ul);
     const double sideways = kCouple * (ur - ul) / 2;
     right_.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), servo(qr, ur) - sideways, mobility);
     left_.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), servo(ql, ul) + sideways, mobility);
@@ -187,9 +202,11 @@ class FingerServo : public SimTK::Force::Custom::Implementation {
  private:
   // Gains chosen for a 0.05 kg finger and 0.5 ms explicit steps: Kv h / m = 0.4, Kp h^2 / m = 0.05.
   static constexpr double kKp = 1e4, kKv = 40, kCouple = 20;
+  static constexpr double kStopK = 1e5, kStopD = 1.0;  // N/m, s/m
   const SimTK::MobilizedBody &right_, &left_;
   double limit_;
   const ServoCommand* cmd_;
+  double s_min_, s_max_;
 };
 
 }  // namespace
@@ -409,13 +426,11 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   SimTK::MobilizedBody::Slider left(base, SimTK::Transform(flip, SimTK::Vec3(0, 0, z_base)), left_body,
                                     SimTK::Transform(~(~flip * rot(sh.closed_pair.X_GL.linear()))));
   const double s_min = design.min_opening() / 2, s_max = design.max_opening() / 2;
-  SimTK::Force::MobilityLinearStop(forces, right, SimTK::MobilizerQIndex(0), 1e5, 1.0, s_min, s_max);
-  SimTK::Force::MobilityLinearStop(forces, left, SimTK::MobilizerQIndex(0), 1e5, 1.0, s_min, s_max);
   ServoCommand cmd;
   cmd.open = s_max;
   cmd.target_min = s_min - 0.02;
   cmd.speed = set.close_speed;
-  SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd));
+  SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd, s_min, s_max));
 
   auto* contact = new ContactForces(matter, 3e-3);
   contact->set_table(xform(scene.table.X_WB), SimTK::Vec3(scene.table.size.x(), scene.table.size.y(), scene.table.size.z()) / 2);
