@@ -226,6 +226,10 @@ struct GraspSimulator::Shared {
   std::vector<Eigen::Matrix3d> neighbour_inverse_inertia;
   std::vector<Eigen::Vector3d> neighbour_com;
   double target_radius = 0;                      // largest distance from the centre of mass to the surface
+  // The bodies' Simbody mass properties, the same for every grasp (computing them from the meshes per grasp cost
+  // 0.2% of a grasp).
+  SimTK::MassProperties target_mass, right_mass, left_mass;
+  std::vector<SimTK::MassProperties> neighbour_mass;
   std::vector<ContactGeometry> neighbours, neighbours_on_table;  // one per neighbour (they may differ)
   std::vector<ContactGeometry> obstacles;
   std::vector<TriangleMesh> obstacle_meshes;
@@ -263,6 +267,10 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
     shared->neighbour_com.push_back(mp.centroid);
     shared->neighbour_inverse_inertia.push_back(mp.inertia_for_mass(n.mass).inverse());
   }
+  shared->target_mass = mass_properties(*scene.target.mesh, scene.target.mass);
+  for (const auto& n : scene.neighbours) shared->neighbour_mass.push_back(mass_properties(*n.mesh, n.mass));
+  shared->right_mass = mass_properties(shared->closed_pair.right_F, s.finger_mass);
+  shared->left_mass = mass_properties(shared->closed_pair.left_L, s.finger_mass);
   for (const auto& v : scene.target.mesh->vertices)
     shared->target_radius = std::max(shared->target_radius, (v - shared->target_com).norm());
   shared->base = ContactGeometry::make(shared->base_mesh, s.sample_spacing * 2, 1e-3);
@@ -398,11 +406,11 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   SimTK::Force::Custom gravity(forces, new BodyWeights(matter, 9.81 * SimTK::UnitVec3(-SimTK::ZAxis)));
   matter.setShowDefaultGeometry(false);
 
-  SimTK::Body::Rigid target_body(mass_properties(*scene.target.mesh, scene.target.mass));
+  SimTK::Body::Rigid target_body(sh.target_mass);
   SimTK::MobilizedBody::Free target(matter.Ground(), SimTK::Transform(), target_body, SimTK::Transform());
   std::vector<SimTK::MobilizedBody::Free> neighbours;
-  for (const auto& n : scene.neighbours) {
-    SimTK::Body::Rigid body(mass_properties(*n.mesh, n.mass));
+  for (const auto& mass : sh.neighbour_mass) {
+    SimTK::Body::Rigid body(mass);
     neighbours.emplace_back(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
   }
   std::vector<SimTK::MobilizedBody::Weld> obstacles;
@@ -416,13 +424,12 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
                                          SimTK::Transform());
   SimTK::Motion::Custom base_motion(base, new BaseMotion(&path));
   const double z_base = -(design.length - design.tcp_offset);
-  const SimTK::MassProperties finger_mp = mass_properties(sh.closed_pair.right_F, set.finger_mass);
-  SimTK::Body::Rigid finger_body(finger_mp);
+  SimTK::Body::Rigid finger_body(sh.right_mass);
   // Right finger: slides along +x of G; its body frame is the finger frame of finger.hpp.
   SimTK::MobilizedBody::Slider right(base, SimTK::Transform(SimTK::Vec3(0, 0, z_base)), finger_body,
                                      SimTK::Transform(~rot(sh.closed_pair.X_GR.linear())));
   const SimTK::Rotation flip(SimTK::Pi, SimTK::ZAxis);  // the left slider's axis is -x of G
-  SimTK::Body::Rigid left_body(mass_properties(sh.closed_pair.left_L, set.finger_mass));
+  SimTK::Body::Rigid left_body(sh.left_mass);
   SimTK::MobilizedBody::Slider left(base, SimTK::Transform(flip, SimTK::Vec3(0, 0, z_base)), left_body,
                                     SimTK::Transform(~(~flip * rot(sh.closed_pair.X_GL.linear()))));
   const double s_min = design.min_opening() / 2, s_max = design.max_opening() / 2;

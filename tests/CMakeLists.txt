@@ -45,6 +45,7 @@ gripperlab_test(sim_tests
 # Tests of sim's Simbody internals include Simbody, so they are compiled as C++17 like them (sim/CMakeLists.txt).
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
 gripperlab_test(sim_simbody_tests
+  sim/detail/semi_explicit_euler_test.cpp
   sim/detail/small_inverse_test.cpp)
 set_target_properties(sim_simbody_tests PROPERTIES CXX_STANDARD 17)
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "geometry/errors.hpp"
 
@@ -14,7 +15,7 @@ Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
 // Signed distance from p to an axis-aligned box of half extents h about the origin, and where negative the outward
 // normal of the nearest face. Exact, so 1-Lipschitz like the fields.
-double box_distance(const SimTK::Vec3& p, const SimTK::Vec3& h, SimTK::Vec3* normal) {
+inline __attribute__((always_inline)) double box_distance(const SimTK::Vec3& p, const SimTK::Vec3& h, SimTK::Vec3* normal) {
   const SimTK::Vec3 q(std::abs(p[0]) - h[0], std::abs(p[1]) - h[1], std::abs(p[2]) - h[2]);
   const double inside = std::max(q[0], std::max(q[1], q[2]));
   if (inside >= 0) {
@@ -133,6 +134,7 @@ int ContactForces::add_pair(int a, int b, const ContactMaterial& material) {
 
 void ContactForces::reset(const SimTK::State& state) {
   max_depth_ = 0;
+  committed_valid_ = false;
   load_poses(state, false);
   for (auto& p : pairs_)
     for (auto& s : p.sides) {
@@ -162,11 +164,10 @@ SimTK::Transform ContactForces::relative_pose(const Side& s) const {
   return ~X_W_[s.into] * X_WA;
 }
 
-void ContactForces::refresh_skin(Side& s) {
+void ContactForces::refresh_skin(Side& s, const SimTK::Transform& X_BA) {
   const Body& A = bodies_[s.from];
   const bool on_table = s.into == kTable;
   const ContactGeometry& from = on_table ? *A.table_geometry : *A.geometry;
-  const SimTK::Transform X_BA = relative_pose(s);
   s.X_BA_scanned = X_BA;
   std::vector<int> skin;
   // Alongside the skin, how far A may move in B before a point outside the skin could touch: the next rebuild is
@@ -228,6 +229,8 @@ void ContactForces::refresh_skin(Side& s) {
 
 void ContactForces::commit(const SimTK::State& state) {
   load_poses(state, false);
+  X_W_committed_ = X_W_;
+  committed_valid_ = true;
   for (auto& p : pairs_)
     for (auto& s : p.sides) {
       // Points off the active list were proposed "not stuck" by the last full pass: commit them once only.
@@ -237,14 +240,18 @@ void ContactForces::commit(const SimTK::State& state) {
       }
       s.full_pass_uncommitted = false;
       // Rebuild before a point outside the skin could reach contact unseen.
-      const double travel = travel_bound(relative_pose(s), s.X_BA_scanned, points_of(s));
-      if (travel > 0.9 * s.safe_travel) refresh_skin(s);
+      s.X_BA_committed = relative_pose(s);
+      const double travel = travel_bound(s.X_BA_committed, s.X_BA_scanned, points_of(s));
+      if (travel > 0.9 * s.safe_travel) refresh_skin(s, s.X_BA_committed);
     }
 }
 
 void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                              std::vector<ContactSample>* samples) const {
   load_poses(state, true);
+  static_assert(sizeof(SimTK::Transform) == 12 * sizeof(double), "compared as bytes: no padding");
+  const bool at_commit = committed_valid_ && X_W_committed_.size() == X_W_.size() &&
+                         std::memcmp(X_W_committed_.data(), X_W_.data(), X_W_.size() * sizeof(SimTK::Transform)) == 0;
   body_stiffness_.assign(bodies_.size(), 0.0);
   body_turn_rate_.assign(bodies_.size(), 0.0);
   for (std::size_t pi = 0; pi < pairs_.size(); ++pi) {
@@ -275,7 +282,8 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       // The whole contact law in B's frame, where the anchors live: poses and velocities are brought into B once per
       // side, and only the side's resultant goes back to W.
       const SimTK::Rotation R_BW = ~X_WB.R();
-      const SimTK::Transform X_BA = ~X_WB * X_WA;
+      // The same expression as relative_pose(), so at the committed poses its value is the committed one.
+      const SimTK::Transform X_BA = at_commit ? s.X_BA_committed : ~X_WB * X_WA;
       const SimTK::Rotation R_AB = ~X_BA.R();
       const SimTK::Vec3 w_A = R_BW * V_WA[0], v_A = R_BW * V_WA[1];  // A's angular velocity and origin's velocity
       const SimTK::Vec3 w_B = R_BW * V_WB[0], v_B = R_BW * V_WB[1];

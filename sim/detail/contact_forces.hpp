@@ -30,7 +30,9 @@ namespace glab {
 class ContactForces : public SimTK::Force::Custom::Implementation {
  public:
   static constexpr int kTable = -1;  // body index for the table
-  static constexpr double kActiveMargin = 0.6e-3;  // m
+  // 0.3 mm: the fewest instructions on the rotorcap grasps (callgrind: 1.2% fewer than 0.6 mm; 0.2 and 0.4 mm in
+  // between); it only decides which skin points each evaluation visits, not the forces.
+  static constexpr double kActiveMargin = 0.3e-3;  // m
 
   // `skin`: candidate distance (m).
   ContactForces(const SimTK::SimbodyMatterSubsystem& matter, double skin) : matter_(matter), skin_(skin) {}
@@ -93,6 +95,7 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     mutable std::vector<Eigen::Vector3d> proposed;
     mutable std::vector<char> proposed_stuck;
     SimTK::Transform X_BA_scanned;  // the relative pose at the last rebuild (B = the table's frame for the table)
+    SimTK::Transform X_BA_committed;  // the relative pose at the last commit()
     double safe_travel = 0;         // how far A may move in B from there before the skin must be rebuilt
     // Of the skin, the points within kActiveMargin at the last full pass over it, and the pose of that pass.
     mutable std::vector<int> active;
@@ -110,7 +113,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   // Forces at `state`: added to `body_forces` and/or listed in `samples` (either may be null).
   void evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                 std::vector<ContactSample>* samples) const;
-  void refresh_skin(Side& side);  // at the loaded poses
+  void refresh_skin(Side& side) { refresh_skin(side, relative_pose(side)); }  // at the loaded poses
+  void refresh_skin(Side& side, const SimTK::Transform& X_BA);
   // Body poses (and velocities) read once per evaluation: each Simbody accessor costs a cache lookup with a
   // dynamic_cast, which per side and point added up to a tenth of a step.
   void load_poses(const SimTK::State& state, bool velocities) const;
@@ -124,6 +128,10 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   SimTK::Transform X_WT_;
   SimTK::Vec3 table_half_{1e3, 1e3, 1e3};
   mutable std::vector<SimTK::Transform> X_W_;
+  // The poses commit() loaded: the next force evaluation is at the same state, and when it finds the same poses (bit
+  // for bit) it takes the sides' relative poses from there instead of composing them again.
+  std::vector<SimTK::Transform> X_W_committed_;
+  bool committed_valid_ = false;
   mutable std::vector<SimTK::SpatialVec> V_W_;
   mutable double max_depth_ = 0;
   mutable double stiffness_rate_ = 0;

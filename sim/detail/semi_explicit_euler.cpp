@@ -1,5 +1,6 @@
 #include "sim/detail/semi_explicit_euler.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,7 @@ void SemiExplicitEulerStep::find_mobilities(const SimTK::State& s) {
   mobilities_known_ = true;
   mobilities_direct_ = true;
   mobilities_.clear();
+  quaternions_ = 0;
   int covered = 0;
   const SimTK::SimbodyMatterSubsystem& matter = SimTK::MultibodySystem::downcast(system_).getMatterSubsystem();
   for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
@@ -40,9 +42,21 @@ void SemiExplicitEulerStep::find_mobilities(const SimTK::State& s) {
       return;
     }
     mobilities_.push_back({mobod.getFirstQIndex(s), mobod.getFirstUIndex(s), nq});
+    if (quaternion_free) ++quaternions_;
     covered += nq;
   }
   GLAB_ASSERT(covered == s.getNQ());  // every q has its mobilizer's rate
+}
+
+bool SemiExplicitEulerStep::quaternions_within(const SimTK::State& s, double limit) const {
+  // Only when the quaternion norms are the system's only position constraints (no Constraint elements).
+  if (!mobilities_direct_ || s.getNQErr() != quaternions_ || quaternions_ == 0) return false;
+  const SimTK::Vector& q_err = s.getQErr();
+  GLAB_ASSERT(q_err.hasContiguousData());
+  const double* e = q_err.getContiguousScalarData();
+  double sum = 0;
+  for (int i = 0; i < quaternions_; ++i) sum += e[i] * e[i];
+  return std::sqrt(sum / quaternions_) <= limit;
 }
 
 void SemiExplicitEulerStep::multiply_by_n(const SimTK::State& s, const double* u, double* qdot) const {
@@ -99,11 +113,16 @@ void SemiExplicitEulerStep::step_to(double t1) {
   system_.prescribeQ(s);
   system_.realize(s, SimTK::Stage::Position);
   system_.prescribeU(s);
-  const SimTK::ProjectOptions options = step_projection(integrator_.getConstraintToleranceInUse());
+  const double tolerance = integrator_.getConstraintToleranceInUse();
+  const SimTK::ProjectOptions options = step_projection(tolerance);
   SimTK::ProjectResults results;
-  system_.projectQ(s, no_error_estimate_, options, results);
-  if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
-    throw std::runtime_error("the position projection failed at t = " + std::to_string(t1) + " s");
+  if (quaternions_within(s, kSkipFraction * tolerance)) {
+    ++projections_skipped_;
+  } else {
+    system_.projectQ(s, no_error_estimate_, options, results);
+    if (results.getExitStatus() != SimTK::ProjectResults::Succeeded)
+      throw std::runtime_error("the position projection failed at t = " + std::to_string(t1) + " s");
+  }
   // The integrator prescribes u again here, after the position projection; the prescribed motions depend on time
   // only (a premise of this step, see the header), so the values written above stand and this call is not repeated.
   system_.realize(s, SimTK::Stage::Velocity);

@@ -9,9 +9,10 @@
 // to prescribe velocities that the new time then overwrites), event witness scans and step-size control. This step
 // does the same arithmetic, through the same Simbody calls (its forward dynamics, prescribeQ/U, projectQ/U with the
 // integrator's own tolerance and options), without the rest: the states it produces are bit for bit those of
-// SemiExplicitEulerIntegrator::stepTo (a test checks a whole grasp). Two of the integrator's calls are left out
-// because they cannot change the state here: prescribing u a second time after the position projection, and the
-// velocity projection when there are no velocity constraints.
+// SemiExplicitEulerIntegrator::stepTo (a test checks a whole grasp). Three of the integrator's calls are left out
+// where they cannot change the state: prescribing u a second time after the position projection, the velocity
+// projection when there are no velocity constraints, and the position projection while the quaternions' norm errors
+// are below its threshold.
 // It relies on what holds for the grasp systems: no events, no auxiliary (z) states, and prescribed motions that
 // depend on time only.
 #pragma once
@@ -32,6 +33,8 @@ class SemiExplicitEulerStep {
   // Advances the integrator's advanced state to time t1 > its time, as one step; it is left realized through Velocity.
   // Throws what Simbody's realizations throw, and std::runtime_error when a projection fails.
   void step_to(double t1);
+  // Steps that left out the position projection (see quaternions_within): for tests.
+  long projections_skipped() const { return projections_skipped_; }
 
  private:
   // qdot = N(q) u per mobilizer, for the mobilizers of the grasp systems: sliders and translations (qdot = u) and
@@ -42,6 +45,14 @@ class SemiExplicitEulerStep {
     int q, u, nq;  // first q and u, and the number of q (nq 7: a free body's quaternion and translation)
   };
   void find_mobilities(const SimTK::State& s);
+  // Simbody's projectQ, with the integrator's options and no position constraints, normalizes the quaternions when
+  // the RMS of their norm errors (the state's qErr) exceeds the tolerance, and otherwise leaves the state as it is.
+  // That rule is Simbody's, read off its behaviour: over 34,108 steps of 20 rotorcap grasps every one of the 578
+  // normalizations came at an RMS above the tolerance (lowest 1.00015e-4 for 1e-4) and no call below it changed a q
+  // (highest 0.99996e-4). Steps whose RMS is under kSkipFraction of the tolerance skip the call (its error checks
+  // cost 2% of a step); the margin covers rounding in the two RMS computations many times over.
+  static constexpr double kSkipFraction = 0.9;
+  bool quaternions_within(const SimTK::State& s, double limit) const;
   void multiply_by_n(const SimTK::State& s, const double* u, double* qdot) const;
 
   const SimTK::System& system_;
@@ -49,6 +60,8 @@ class SemiExplicitEulerStep {
   SimTK::Vector u1_, qdot_, q1_, no_error_estimate_;  // kept between steps: no allocation per step
   std::vector<Mobility> mobilities_;
   bool mobilities_known_ = false, mobilities_direct_ = false;
+  int quaternions_ = 0;  // free bodies with quaternions, when mobilities_direct_
+  long projections_skipped_ = 0;
 };
 
 }  // namespace glab
