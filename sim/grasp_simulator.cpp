@@ -439,7 +439,7 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   cmd.speed = set.close_speed;
   SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, &cmd, s_min, s_max));
 
-  auto* contact = new ContactForces(matter, 3e-3);
+  auto* contact = new ContactForces(matter, set.contact_skin);
   contact->set_table(xform(scene.table.X_WB), SimTK::Vec3(scene.table.size.x(), scene.table.size.y(), scene.table.size.z()) / 2);
   const int b_target = contact->add_body(target.getMobilizedBodyIndex(), &sh.target, &sh.target_on_table,
                                          1 / scene.target.mass, sh.target_inverse_inertia, sh.target_com);
@@ -479,6 +479,11 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
   right.setOneQ(state, SimTK::MobilizerQIndex(0), s_max);
   left.setOneQ(state, SimTK::MobilizerQIndex(0), s_max);
   // Objects start exactly on the table; they settle by their resting penetration (about 4 um) in the first steps.
+  // The base's prescribed position is applied before the skin lists are built: they must hold every point near
+  // contact at the poses the first force evaluation sees (built at the base's unprescribed q, they missed a neighbour
+  // the base touched at the start, and the first steps' forces depended on the skin's size).
+  system.realize(state, SimTK::Stage::Time);
+  system.prescribeQ(state);
   system.realize(state, SimTK::Stage::Position);
   contact->reset(state);
 

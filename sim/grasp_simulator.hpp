@@ -53,6 +53,8 @@ struct SimulationSettings {
   double finger_mass = 0.05;      // kg each
   double sample_spacing = 2.5e-3; // m between contact sample points
   double field_cell = 0.5e-3;     // m, signed distance field spacing
+  double contact_skin = 3e-3;     // m: how near contact a sample point is listed for the force evaluations; a cost
+                                  // trade-off only, the records do not depend on it (a test checks)
   ContactMaterial finger_object, object_table, object_object;  // friction set from the scene
   SimulationSettings();
 };

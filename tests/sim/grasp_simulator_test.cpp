@@ -5,6 +5,8 @@
 
 #include "geometry/molded_finger.hpp"
 #include "geometry/objects.hpp"
+#include "geometry/scene.hpp"
+#include "sim/grasp_planner.hpp"
 #include "sim/grasp_batch.hpp"
 #include "sim/reference_scene.hpp"
 
@@ -233,6 +235,37 @@ TEST(GraspSimulator, DirectStepIsSimbodysSemiExplicitEulerBitForBit) {
     if (molded) {
       EXPECT_GT(r[0].steps, r[0].sim_time / ref.settings.step + 10) << "no sub-steps: not the stiff case";
     }
+  }
+}
+
+// The skin lists only choose which sample points each force evaluation looks at: records are the same to the bit
+// for any skin. Among these rotorcap grasps the open base starts resting on a neighbour (the 15th); while the lists
+// were built before the base was placed at its start, its first forces depended on the skin (2 mm missed a point).
+TEST(GraspSimulator, RecordsDoNotDependOnTheContactSkin) {
+  SceneObject cap;
+  cap.name = "rotorcap";
+  cap.mesh = std::make_shared<const TriangleMesh>(resolve_object("rotorcap").mesh);
+  const Scene scene = builtin_scene("rotor", cap);
+  const Gripper gripper;
+  const Task task = builtin_task("side");
+  PlannerSettings ps;
+  ps.target_count = 40;
+  const GraspPlan plan = plan_grasps(scene, gripper, task, ps);
+  ASSERT_GE(plan.filtered_targets.size(), 16u);
+  std::vector<Eigen::Isometry3d> poses;
+  for (std::size_t i = 0; i < 16; ++i) poses.push_back(scene.target.X_WO * plan.filtered_targets[i].X_OG);
+  SimulationSettings narrow, wide;
+  narrow.contact_skin = 2e-3;
+  wide.contact_skin = 5e-3;
+  const auto a = simulate_grasps(GraspSimulator(scene, gripper, narrow, task.interference_limit), poses, 2);
+  const auto b = simulate_grasps(GraspSimulator(scene, gripper, wide, task.interference_limit), poses, 2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].outcome, b[i].outcome) << i;
+    EXPECT_EQ(a[i].steps, b[i].steps) << i;
+    EXPECT_TRUE(a[i].X_GO_after.matrix() == b[i].X_GO_after.matrix()) << i;
+    EXPECT_EQ(a[i].max_penetration, b[i].max_penetration) << i;
+    EXPECT_EQ(a[i].interference, b[i].interference) << i;
   }
 }
 
