@@ -31,6 +31,16 @@ ReferenceSetup reference_setup() {
   return r;
 }
 
+RotorcapSideSetup rotorcap_side_setup() {
+  RotorcapSideSetup r;
+  SceneObject cap;
+  cap.name = "rotorcap";
+  cap.mesh = std::make_shared<const TriangleMesh>(resolve_object("rotorcap").mesh);
+  r.scene = builtin_scene("rotor", cap);
+  r.task = builtin_task("side");
+  return r;
+}
+
 Eigen::Isometry3d reference_grasp(double dx, double dy, double z) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear().col(0) = Eigen::Vector3d::UnitY();  // closing along y

@@ -161,12 +161,10 @@ void run(const BenchArgs& args) {
     }
   }
   if (args.scenario == "all" || args.scenario == "rotorcap-side") {
-    SceneObject cap;
-    cap.name = "rotorcap";
-    cap.mesh = std::make_shared<const TriangleMesh>(resolve_object("rotorcap").mesh);
-    const Scene scene = builtin_scene("rotor", cap);
-    const Gripper gripper;
-    const Task task = builtin_task("side");
+    const RotorcapSideSetup setup = rotorcap_side_setup();
+    const Scene& scene = setup.scene;
+    const Gripper& gripper = setup.gripper;
+    const Task& task = setup.task;
     PlannerSettings ps;
     ps.target_count = static_cast<std::size_t>(args.grasps);
     const GraspPlan plan = plan_grasps(scene, gripper, task, ps);

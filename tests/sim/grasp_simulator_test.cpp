@@ -5,7 +5,6 @@
 
 #include "geometry/molded_finger.hpp"
 #include "geometry/objects.hpp"
-#include "geometry/scene.hpp"
 #include "sim/grasp_planner.hpp"
 #include "sim/grasp_batch.hpp"
 #include "sim/reference_scene.hpp"
@@ -242,12 +241,10 @@ TEST(GraspSimulator, DirectStepIsSimbodysSemiExplicitEulerBitForBit) {
 // for any skin. Among these rotorcap grasps the open base starts resting on a neighbour (the 15th); while the lists
 // were built before the base was placed at its start, its first forces depended on the skin (2 mm missed a point).
 TEST(GraspSimulator, RecordsDoNotDependOnTheContactSkin) {
-  SceneObject cap;
-  cap.name = "rotorcap";
-  cap.mesh = std::make_shared<const TriangleMesh>(resolve_object("rotorcap").mesh);
-  const Scene scene = builtin_scene("rotor", cap);
-  const Gripper gripper;
-  const Task task = builtin_task("side");
+  const RotorcapSideSetup setup = rotorcap_side_setup();
+  const Scene& scene = setup.scene;
+  const Gripper& gripper = setup.gripper;
+  const Task& task = setup.task;
   PlannerSettings ps;
   ps.target_count = 40;
   const GraspPlan plan = plan_grasps(scene, gripper, task, ps);
