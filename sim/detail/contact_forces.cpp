@@ -14,8 +14,9 @@ SimTK::Vec3 to_simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
 // Signed distance from p to an axis-aligned box of half extents h about the origin, and where negative the outward
-// normal of the nearest face. Exact, so 1-Lipschitz like the fields.
-inline __attribute__((always_inline)) double box_distance(const SimTK::Vec3& p, const SimTK::Vec3& h, SimTK::Vec3* normal) {
+// normal of the nearest face. Exact, so 1-Lipschitz like the fields. Forced inline: left out of line by the
+// compiler, its calls were 1.6 % of a rotorcap grasp's instructions.
+[[gnu::always_inline]] inline double box_distance(const SimTK::Vec3& p, const SimTK::Vec3& h, SimTK::Vec3* normal) {
   const SimTK::Vec3 q(std::abs(p[0]) - h[0], std::abs(p[1]) - h[1], std::abs(p[2]) - h[2]);
   const double inside = std::max(q[0], std::max(q[1], q[2]));
   if (inside >= 0) {
