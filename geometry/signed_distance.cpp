@@ -131,6 +131,7 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
     }
   f.scale_ = band / kBandUnits;
   f.inverse_cell_ = 1 / cell;
+  for (int a = 0; a < 3; ++a) f.last_cell_[a] = f.dims_[a] - 1;
   for (int a = 0; a < 3; ++a) f.bricks_[a] = (f.dims_[a] - 1 + kBrick - 1) / kBrick;
   f.brick_index_.assign(static_cast<std::size_t>(f.bricks_.x()) * f.bricks_.y() * f.bricks_.z(), kAllOutside);
   std::array<std::int16_t, kBrickStride> block;

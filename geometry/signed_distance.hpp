@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -50,6 +51,7 @@ class SignedDistanceField {
   Eigen::Vector3i bricks_ = Eigen::Vector3i::Zero();  // bricks per axis
   double cell_ = 0, band_ = 0;
   double inverse_cell_ = 0;  // lookups multiply: three divisions were a few percent of a contact evaluation
+  std::array<double, 3> last_cell_{};  // dims_ - 1 per axis, as doubles: a lookup's bounds test without conversions
   double scale_ = 0;
   std::vector<std::int32_t> brick_index_;  // per brick: its block in values_, or kAllOutside / kAllInside
   std::vector<std::int16_t> values_;
@@ -59,19 +61,21 @@ inline double SignedDistanceField::distance(const Eigen::Vector3d& p, Eigen::Vec
   const double gx = (p.x() - origin_.x()) * inverse_cell_, gy = (p.y() - origin_.y()) * inverse_cell_,
                gz = (p.z() - origin_.z()) * inverse_cell_;
   // Outside the grid (or NaN): compared as doubles, so the truncations below are floors of in-range values.
-  if (!(gx >= 0 && gy >= 0 && gz >= 0 && gx < dims_.x() - 1 && gy < dims_.y() - 1 && gz < dims_.z() - 1)) {
+  if (!(gx >= 0 && gy >= 0 && gz >= 0 && gx < last_cell_[0] && gy < last_cell_[1] && gz < last_cell_[2])) {
     if (gradient) gradient->setZero();
     return band_;
   }
-  const int i = static_cast<int>(gx), j = static_cast<int>(gy), k = static_cast<int>(gz);
+  // Unsigned, so that the divisions and remainders by the brick size are shifts and masks.
+  const unsigned i = static_cast<unsigned>(gx), j = static_cast<unsigned>(gy), k = static_cast<unsigned>(gz);
+  constexpr unsigned brick = kBrick;
   const std::int32_t block =
-      brick_index_[(static_cast<std::size_t>(k / kBrick) * bricks_.y() + j / kBrick) * bricks_.x() + i / kBrick];
+      brick_index_[(static_cast<std::size_t>(k / brick) * bricks_.y() + j / brick) * bricks_.x() + i / brick];
   if (block < 0) {  // all nodes of the cell at one value: the interpolant is that value, flat
     if (gradient) gradient->setZero();
     return scale_ * (block == kAllOutside ? kBandUnits : -kBandUnits);
   }
   const std::int16_t* v = values_.data() + static_cast<std::size_t>(block) * kBrickStride +
-                          ((k % kBrick) * kBrickNodes + j % kBrick) * kBrickNodes + i % kBrick;
+                          ((k % brick) * kBrickNodes + j % brick) * kBrickNodes + i % brick;
   constexpr int dy = kBrickNodes, dz = kBrickNodes * kBrickNodes;
   const double u = gx - i, w_y = gy - j, w = gz - k;
   const double c000 = scale_ * v[0], c100 = scale_ * v[1], c010 = scale_ * v[dy], c110 = scale_ * v[dy + 1];

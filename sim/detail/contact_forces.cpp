@@ -285,16 +285,27 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
       const SimTK::Rotation R_BW = ~X_WB.R();
       // The same expression as relative_pose(), so at the committed poses its value is the committed one.
       const SimTK::Transform X_BA = at_commit ? s.X_BA_committed : ~X_WB * X_WA;
-      const SimTK::Rotation R_AB = ~X_BA.R();
       const SimTK::Vec3 w_A = R_BW * V_WA[0], v_A = R_BW * V_WA[1];  // A's angular velocity and origin's velocity
       const SimTK::Vec3 w_B = R_BW * V_WB[0], v_B = R_BW * V_WB[1];
       const SimTK::Vec3& o_A = X_BA.p();  // A's origin in B
+      // The relative velocity at p, (v_A + w_A x (p - o_A)) - (v_B + w_B x p), as one cross product a point.
+      const SimTK::Vec3 v_rel0 = v_A - v_B - SimTK::cross(w_A, o_A), w_rel = w_A - w_B;
       // The centres of mass in B: the lever arms of the rotational stiffness rate.
       const SimTK::Vec3 com_A = X_BA * A.com_B;
       const SimTK::Vec3 com_B = on_table ? SimTK::Vec3(0) : bodies_[s.into].com_B;
       const bool a_turns = A.turns, b_turns = !on_table && bodies_[s.into].turns;
+      // A's inverse inertia re-expressed in B once, so each point's lever arm stays in B: R_BA I_A^-1 R_AB.
+      Eigen::Matrix3d inverse_inertia_A_in_B = Eigen::Matrix3d::Zero();
+      if (a_turns) {
+        const SimTK::Mat33& R = X_BA.R().asMat33();
+        const Eigen::Matrix3d R_BA = (Eigen::Matrix3d() << R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                      R(2, 1), R(2, 2)).finished();
+        inverse_inertia_A_in_B = R_BA * A.inverse_inertia_B * R_BA.transpose();
+      }
       const double w = ga.point_area * share;
-      SimTK::Vec3 force_a(0), torque_a(0), torque_b(0);  // in B; torques about each body's origin
+      // In B: A's force, and the moment sum of p x f about B's origin (A's torque about its own origin is then
+      // that sum minus o_A x force: one cross product a point fewer).
+      SimTK::Vec3 force_a(0), moment_b(0);
       const bool full_pass = !s.active_valid || travel_bound(X_BA, s.X_BA_active, ga) > 0.5 * kActiveMargin;
       if (full_pass) {
         s.full_pass_uncommitted = true;
@@ -329,8 +340,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         }
         pair.touching = true;
         pair.depth = std::max(pair.depth, depth);
-        const SimTK::Vec3 r_a = p - o_A;
-        const SimTK::Vec3 v_rel = (v_A + SimTK::cross(w_A, r_a)) - (v_B + SimTK::cross(w_B, p));
+        const SimTK::Vec3 v_rel = v_rel0 + SimTK::cross(w_rel, p);
         const double v_n = SimTK::dot(v_rel, n);
         const double f_n =
             m.stiffness * w * depth * (1 + depth / m.stiffening) * std::max(0.0, 1 - m.dissipation * v_n);
@@ -339,8 +349,8 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;
         // About the centre of mass: k_n (r x n)^T I^-1 (r x n), the spring's rate through its lever arm.
         if (a_turns) {
-          const Eigen::Vector3d arm = to_eigen(R_AB * SimTK::cross(p - com_A, n));
-          body_turn_rate_[static_cast<std::size_t>(s.from)] += k_n * arm.dot(A.inverse_inertia_B * arm);
+          const Eigen::Vector3d arm = to_eigen(SimTK::cross(p - com_A, n));
+          body_turn_rate_[static_cast<std::size_t>(s.from)] += k_n * arm.dot(inverse_inertia_A_in_B * arm);
         }
         if (b_turns) {
           const Eigen::Vector3d arm = to_eigen(SimTK::cross(p - com_B, n));
@@ -363,16 +373,16 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
         s.proposed[i] = to_eigen(new_anchor);
         const SimTK::Vec3 f = f_n * n + f_t;
         force_a += f;
-        torque_a += SimTK::cross(r_a, f);
-        torque_b -= SimTK::cross(p, f);
+        moment_b += SimTK::cross(p, f);
         if (samples)
           samples->push_back({static_cast<int>(pi), s.from, s.into, to_eigen(X_WB * p), to_eigen(X_WB.R() * n),
                               to_eigen(X_WB.R() * f)});
       }
       if (body_forces) {
         const SimTK::Vec3 force_W = X_WB.R() * force_a;
+        const SimTK::Vec3 torque_a = moment_b - SimTK::cross(o_A, force_a);  // about A's origin
         (*body_forces)[A.mobod] += SimTK::SpatialVec(X_WB.R() * torque_a, force_W);
-        if (!on_table) (*body_forces)[bodies_[s.into].mobod] += SimTK::SpatialVec(X_WB.R() * torque_b, -force_W);
+        if (!on_table) (*body_forces)[bodies_[s.into].mobod] += SimTK::SpatialVec(X_WB.R() * -moment_b, -force_W);
       }
     }
   }
