@@ -67,8 +67,8 @@ Eigen::Isometry3d iso(const SimTK::Transform& X) {
   return out;
 }
 
-SimTK::MassProperties mass_properties(const TriangleMesh& mesh, double mass) {
-  const MassProperties mp = compute_mass_properties(mesh);
+// A mesh's mass properties (`compute_mass_properties`) at `mass`, as Simbody's.
+SimTK::MassProperties simbody_mass_properties(const MassProperties& mp, double mass) {
   const Eigen::Matrix3d I = mp.inertia_for_mass(mass);  // about the centroid
   const SimTK::Inertia I_c(SimTK::Mat33(I(0, 0), I(0, 1), I(0, 2), I(1, 0), I(1, 1), I(1, 2), I(2, 0), I(2, 1), I(2, 2)));
   const SimTK::Vec3 c = vec(mp.centroid);
@@ -261,16 +261,16 @@ GraspSimulator::GraspSimulator(const Scene& scene, const Gripper& gripper, const
     const MassProperties mp = compute_mass_properties(*scene.target.mesh);
     shared->target_com = mp.centroid;
     shared->target_inverse_inertia = mp.inertia_for_mass(scene.target.mass).inverse();
+    shared->target_mass = simbody_mass_properties(mp, scene.target.mass);
   }
   for (const auto& n : scene.neighbours) {
     const MassProperties mp = compute_mass_properties(*n.mesh);
     shared->neighbour_com.push_back(mp.centroid);
     shared->neighbour_inverse_inertia.push_back(mp.inertia_for_mass(n.mass).inverse());
+    shared->neighbour_mass.push_back(simbody_mass_properties(mp, n.mass));
   }
-  shared->target_mass = mass_properties(*scene.target.mesh, scene.target.mass);
-  for (const auto& n : scene.neighbours) shared->neighbour_mass.push_back(mass_properties(*n.mesh, n.mass));
-  shared->right_mass = mass_properties(shared->closed_pair.right_F, s.finger_mass);
-  shared->left_mass = mass_properties(shared->closed_pair.left_L, s.finger_mass);
+  shared->right_mass = simbody_mass_properties(compute_mass_properties(shared->closed_pair.right_F), s.finger_mass);
+  shared->left_mass = simbody_mass_properties(compute_mass_properties(shared->closed_pair.left_L), s.finger_mass);
   for (const auto& v : scene.target.mesh->vertices)
     shared->target_radius = std::max(shared->target_radius, (v - shared->target_com).norm());
   shared->base = ContactGeometry::make(shared->base_mesh, s.sample_spacing * 2, 1e-3);
