@@ -9,7 +9,8 @@ add_library(sim_simbody OBJECT
   grasp_simulator.cpp
   detail/contact_forces.cpp
   detail/semi_explicit_euler.cpp
-  detail/small_inverse.cpp)
+  detail/small_inverse.cpp
+  detail/dynamic_cast_cache.cpp)
 set_target_properties(sim_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sim_simbody PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_simbody PRIVATE Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon gripperlab_warnings)
@@ -34,7 +35,8 @@ add_library(sim
   $<TARGET_OBJECTS:sim_simbody>)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC geometry PRIVATE Qhull::qhull_r SimTKsimbody SimTKmath SimTKcommon Threads::Threads gripperlab_warnings)
-# Nothing in sim calls the 6x6 inverse by name (Simbody's library does, through its symbol table), so a static link
-# would leave its object out: every program that links sim is made to include it.
+# Nothing in sim calls the 6x6 inverse or the dynamic-cast cache by name (Simbody's library does, through its symbol
+# table), so a static link would leave their objects out: every program that links sim is made to include them.
 target_link_options(sim INTERFACE
-  "LINKER:--undefined=_ZN5SimTK13lapackInverseILi6EdLi6ELi1EEENS_3MatIXT_EXT_ET0_XT1_EXT2_EE7TInvertERKS3_")
+  "LINKER:--undefined=_ZN5SimTK13lapackInverseILi6EdLi6ELi1EEENS_3MatIXT_EXT_ET0_XT1_EXT2_EE7TInvertERKS3_"
+  "LINKER:--undefined=_ZN4glab23dynamic_cast_cache_hitsEv")

@@ -46,7 +46,8 @@ gripperlab_test(sim_tests
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
 gripperlab_test(sim_simbody_tests
   sim/detail/semi_explicit_euler_test.cpp
-  sim/detail/small_inverse_test.cpp)
+  sim/detail/small_inverse_test.cpp
+  sim/detail/dynamic_cast_cache_test.cpp)
 set_target_properties(sim_simbody_tests PROPERTIES CXX_STANDARD 17)
 
 set(GRIPPERLAB_TEST_LIBS report)

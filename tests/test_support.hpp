@@ -2,10 +2,12 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry/errors.hpp"
 #include "geometry/objects.hpp"
@@ -25,13 +27,30 @@ inline std::filesystem::path shared_object(const std::string& name) {
     }                                                                                                          \
   } while (false)
 
-// A fresh temporary directory per test.
+// The directories temp_dir() made, removed when the test process ends unless a test failed (then they are kept, to
+// be looked at).
+struct TempDirs {
+  std::vector<std::filesystem::path> dirs;
+  ~TempDirs() {
+    if (::testing::UnitTest::GetInstance()->Failed()) return;
+    std::error_code ignored;
+    for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
+  }
+};
+inline TempDirs& temp_dirs() {
+  static TempDirs made;
+  return made;
+}
+
+// A fresh temporary directory per test, and per process: two test runs on one machine (a build's and a CI clone's)
+// must not share one. They did, and one run's results database was read by the other's batch test.
 inline std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() /
-             ("gripperlab-" + std::string(info->test_suite_name()) + "-" + info->name());
+  auto dir = std::filesystem::temp_directory_path() / ("gripperlab-" + std::to_string(::getpid()) + "-" +
+                                                       info->test_suite_name() + "-" + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  temp_dirs().dirs.push_back(dir);
   return dir;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -62,6 +63,45 @@ TEST(SignedDistance, CylinderRadialDistance) {
       EXPECT_EQ(g.norm(), 0.0);
     }
   }
+}
+
+// Characterisation of the interpolation error, which contact depths inherit. Trilinear interpolation is exact for
+// one plane's distance. Just outside a concave crease the exact distance is min(d1, d2) of the two faces' planes,
+// = (d1 + d2) / 2 - |d1 - d2| / 2: the interpolant reads deeper there, by at most half the interpolation error of
+// |l| for the linear l = d1 - d2 (gradient n1 - n2), i.e. |n1 - n2| sqrt(3) h / 4. At convex features it reads
+// farther, never deeper. The rotorcap's profile has concave creases at z = 7.5 mm (45 degrees, |n1 - n2| = 0.765)
+// and z = 35 mm (9.5 degrees); points within 0.2 mm outside its faces must read deeper than exact by more than
+// 3 um only near those, within the bound, and (not suspiciously exact) by more than 10 um somewhere.
+TEST(SignedDistance, ReadsDeeperOnlyAtConcaveCreasesWithinTheirBound) {
+  const TriangleMesh mesh = resolve_object("rotorcap").mesh;
+  const double h = 0.5e-3;
+  const SignedDistanceField f = SignedDistanceField::build(mesh, h, 4e-3);
+  const double bound = 2 * std::sin(3.14159265358979 / 8) * std::sqrt(3.0) * h / 4;  // 0.166 mm
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  double deepest = 0;
+  for (int sample = 0; sample < 10000; ++sample) {
+    const auto& t = mesh.faces[static_cast<std::size_t>(unit(rng) * static_cast<double>(mesh.faces.size())) %
+                               mesh.faces.size()];
+    const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    double u = unit(rng), v = unit(rng);
+    if (u + v > 1) {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const Eigen::Vector3d p = a + u * (b - a) + v * (c - a) + 0.2e-3 * unit(rng) * (b - a).cross(c - a).normalized();
+    double exact = INFINITY;
+    for (const auto& q : mesh.faces)
+      exact = std::min(exact, point_triangle_distance(p, mesh.vertices[q[0]], mesh.vertices[q[1]], mesh.vertices[q[2]]));
+    const double error = f.distance(p) - exact;
+    deepest = std::min(deepest, error);
+    if (error < -3e-6) {
+      const double z = p.z();
+      EXPECT_LT(std::min(std::abs(z - 7.5e-3), std::abs(z - 35e-3)), 1.5e-3) << p.transpose() << " error " << error;
+    }
+    EXPECT_GT(error, -bound) << p.transpose();
+  }
+  EXPECT_LT(deepest, -10e-6);
 }
 
 // The build visits only nodes near each triangle: at every node its value must still be the brute-force least

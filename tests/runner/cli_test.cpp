@@ -37,6 +37,7 @@ CommandResult run_gripperlab(const std::string& args) {
   };
   r.out = slurp(dir / "out");
   r.err = slurp(dir / "err");
+  std::filesystem::remove_all(dir);
   return r;
 }
 
