@@ -23,6 +23,9 @@ set_source_files_properties(detail/semi_explicit_euler.cpp PROPERTIES COMPILE_OP
 # The 6x6 inverse that replaces Simbody's LAPACK calls (detail/small_inverse.hpp) must round as reference LAPACK does:
 # no fused multiply-adds, whatever -march a build is given.
 set_source_files_properties(detail/small_inverse.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The dynamic-cast cache is per thread and always linked into an executable: its thread-locals need no
+# __tls_get_addr call (which position-independent code would make for each cast, doubling a cached cast's cost).
+set_source_files_properties(detail/dynamic_cast_cache.cpp PROPERTIES COMPILE_OPTIONS "-ftls-model=initial-exec")
 
 add_library(sim
   grasp_filter.cpp
