@@ -25,7 +25,9 @@ set_source_files_properties(detail/semi_explicit_euler.cpp PROPERTIES COMPILE_OP
 set_source_files_properties(detail/small_inverse.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # The dynamic-cast cache is per thread and always linked into an executable: its thread-locals need no
 # __tls_get_addr call (which position-independent code would make for each cast, doubling a cached cast's cost).
-set_source_files_properties(detail/dynamic_cast_cache.cpp PROPERTIES COMPILE_OPTIONS "-ftls-model=initial-exec")
+# UBSan's vptr check is off in it: that check itself calls __dynamic_cast, which would recurse into the cache.
+set_source_files_properties(detail/dynamic_cast_cache.cpp PROPERTIES COMPILE_OPTIONS
+  "-ftls-model=initial-exec;-fno-sanitize=vptr")
 
 add_library(sim
   grasp_filter.cpp
