@@ -7,12 +7,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Build types: Release (default), Debug, RelWithDebInfo, and Sanitize = ASan + UBSan with frame pointers, for running
-# the test suite under the sanitizers (`cmake -DCMAKE_BUILD_TYPE=Sanitize`).
+# Build types: Release (default), RelWithDebInfo, and Sanitize = ASan + UBSan with frame pointers, for running the
+# test suite under the sanitizers (`cmake -DCMAKE_BUILD_TYPE=Sanitize`). Each defines NDEBUG, as the project's Simbody
+# build does (cmake/Simbody.cmake refuses a mismatch): inline Simbody code must see the library's NDEBUG. Our own
+# invariant checks (GLAB_ASSERT, geometry/errors.hpp) do not depend on NDEBUG, so the sanitizer build keeps them.
+# Debug (no NDEBUG) needs a Simbody built without NDEBUG too.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+set(CMAKE_CXX_FLAGS_SANITIZE
+    "-O1 -g -DNDEBUG -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     CACHE STRING "Flags of the Sanitize build type" FORCE)
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "" FORCE)
 set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "" FORCE)
@@ -23,10 +27,11 @@ option(GRIPPERLAB_WERROR "Treat compiler warnings as errors" OFF)
 # GRIPPERLAB_BUILD_TESTS: build the GoogleTest suite under tests/ and register it with CTest.
 option(GRIPPERLAB_BUILD_TESTS "Build the unit tests" ON)
 
-# Every dependency is a Debian 12 package (see setup.sh for the list).
+# Every dependency but Simbody is a Debian 12 package (see setup.sh for the list); Simbody is built from Debian's source
+# package by deps/simbody/build.sh and found through GRIPPERLAB_SIMBODY_PREFIX (cmake/Simbody.cmake).
+include(cmake/Simbody.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
-find_package(Simbody REQUIRED)
 find_package(fcl REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(Qhull REQUIRED)

@@ -4,22 +4,25 @@
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
 #   ./setup.sh test         install (plus slurm-wlm, munge, chromium for two tests), build, run the whole test suite
 #                           in Release and again under ASan + UBSan (there without the two end-to-end scripts)
-#   ./setup.sh install      the packages only
+#   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
-# With CI=true in the environment, compiler warnings are errors.
+# With CI=true in the environment, compiler warnings are errors. SIMBODY_PREFIX (default /opt/gripperlab/simbody) is
+# where deps/simbody/build.sh installs the project's Release Simbody; a later run, or CI, reuses it.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(
   g++ cmake make pkg-config
-  libeigen3-dev libsimbody-dev libfcl-dev libassimp-dev libosmesa6-dev libembree-dev
+  libeigen3-dev libfcl-dev libassimp-dev libosmesa6-dev libembree-dev
   libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libcgal-dev libsqlite3-dev
   libgtest-dev
+  dpkg-dev liblapack-dev libblas-dev  # Simbody's source package (apt-get source) and its build dependencies
 )
 # The one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh, and the browser of the report test.
 TEST_PACKAGES=(slurm-wlm munge chromium)
 JOBS=$(nproc 2>/dev/null || echo 2)
+SIMBODY_PREFIX=${SIMBODY_PREFIX:-/opt/gripperlab/simbody}
 WERROR=OFF
 [[ "${CI:-}" == "true" ]] && WERROR=ON
 
@@ -39,28 +42,34 @@ install_packages() {  # [extra packages...]
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+install_all() {  # [extra packages...]
+  install_packages "$@"
+  deps/simbody/build.sh "$SIMBODY_PREFIX"
+}
+
 build() {  # build DIR TYPE
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGRIPPERLAB_WERROR="$WERROR" >/dev/null
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGRIPPERLAB_WERROR="$WERROR" -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" \
+    >/dev/null
   cmake --build "$1" -j "$JOBS"
 }
 
 case "${1:-}" in
   install)
-    install_packages ;;
+    install_all ;;
   build)
-    install_packages
+    install_all
     build build Release ;;
   quickstart)
-    install_packages
+    install_all
     build build Release
     build/runner/gripperlab run experiments/quickstart.yaml --out out/quickstart
     echo "setup: quickstart done: open out/quickstart/report.html (results in out/quickstart/results.sqlite)" ;;
   bench)
-    install_packages libmujoco-dev libode-dev
+    install_all libmujoco-dev libode-dev
     build build Release
     tests/bench/run_simulation_bench.sh build "${2:-100}" ;;
   test)
-    install_packages "${TEST_PACKAGES[@]}"
+    install_all "${TEST_PACKAGES[@]}"
     build build Release
     ctest --test-dir build --output-on-failure -j "$JOBS"
     build build-sanitize Sanitize
@@ -68,6 +77,6 @@ case "${1:-}" in
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
       ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude e2e ;;
   *)
-    sed -n '2,10p' "$0"
+    sed -n '2,11p' "$0"
     exit 1 ;;
 esac

@@ -117,7 +117,7 @@ class BaseMotion : public SimTK::Motion::Custom::Implementation {
 
 // Gravity on every body, as SimTK::Force::Gravity computes it (the same expressions, so the same bits: each body's
 // weight m g at its centre of mass, as a spatial force about its origin), without that element's per-step cost
-// (a lazily validated cache read through dynamic casts; 6,300 instructions a step, ~2 % of a grasp). It must be
+// (a lazily validated cache entry read at every step). It must be
 // the system's first force element, where Force::Gravity was, so the body forces are summed in the same order.
 class BodyWeights : public SimTK::Force::Custom::Implementation {
  public:

@@ -42,13 +42,16 @@ gripperlab_test(sim_tests
   sim/quality_indices_test.cpp
   sim/evaluation_test.cpp)
 
-# Tests of sim's Simbody internals include Simbody, so they are compiled as C++17 like them (sim/CMakeLists.txt).
+# Tests of sim's Simbody internals include Simbody themselves.
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
 gripperlab_test(sim_simbody_tests
-  sim/detail/semi_explicit_euler_test.cpp
-  sim/detail/small_inverse_test.cpp
-  sim/detail/dynamic_cast_cache_test.cpp)
-set_target_properties(sim_simbody_tests PROPERTIES CXX_STANDARD 17)
+  sim/detail/semi_explicit_euler_test.cpp)
+
+# The project's Simbody build and its patches (deps/simbody), compared with LAPACK's own routines.
+find_package(LAPACK REQUIRED)
+set(GRIPPERLAB_TEST_LIBS SimTKsimbody SimTKmath SimTKcommon LAPACK::LAPACK)
+gripperlab_test(deps_tests
+  deps/simbody_patches_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS report)
 gripperlab_test(report_tests

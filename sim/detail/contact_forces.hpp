@@ -1,5 +1,4 @@
 // Internal to sim: compliant contact between rigid bodies for grasp simulation, as one Simbody force element.
-// Compiled as C++17 with the other Simbody users (Simbody 3.7's headers do not compile as C++20).
 //
 // Each body has surface sample points (area-weighted) and, when it can be penetrated, a signed distance field. For a
 // pair (A, B), A's points are tested in B's field and B's in A's, each with half its area, so concave shapes
@@ -115,8 +114,8 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
                 std::vector<ContactSample>* samples) const;
   void refresh_skin(Side& side) { refresh_skin(side, relative_pose(side)); }  // at the loaded poses
   void refresh_skin(Side& side, const SimTK::Transform& X_BA);
-  // Body poses (and velocities) read once per evaluation: each Simbody accessor costs a cache lookup with a
-  // dynamic_cast, which per side and point added up to a tenth of a step.
+  // Body poses (and velocities) read once per evaluation: each Simbody accessor is a state-cache lookup, too
+  // costly to repeat per side and point.
   void load_poses(const SimTK::State& state, bool velocities) const;
   SimTK::Transform relative_pose(const Side& side) const;  // of the loaded poses
   const ContactGeometry& points_of(const Side& side) const;

@@ -1,5 +1,4 @@
 // Internal to sim: the step of Simbody's SemiExplicitEulerIntegrator, taken directly on its advanced state.
-// Compiled as C++17 with the other Simbody users.
 //
 // Simbody's fixed-step SemiExplicitEulerIntegrator takes, per step, u1 = u0 + h udot0 and q1 = q0 + h N(q0) u1,
 // applies the prescribed motion at t1, projects q and u when their constraint errors (here: the quaternions' norms)
@@ -39,7 +38,7 @@ class SemiExplicitEulerStep {
  private:
   // qdot = N(q) u per mobilizer, for the mobilizers of the grasp systems: sliders and translations (qdot = u) and
   // free bodies with quaternions (Simbody's own N of the quaternion, the same expression, so the same bits). It
-  // saves the per-step cost of System::multiplyByN (a state digest filled through dynamic casts); with any other
+  // saves the per-step cost of System::multiplyByN (which fills a state digest); with any other
   // mobilizer in the system, that is called instead.
   struct Mobility {
     int q, u, nq;  // first q and u, and the number of q (nq 7: a free body's quaternion and translation)
