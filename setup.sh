@@ -2,8 +2,8 @@
 # GripperLab set-up on Debian 12: installs the Debian packages it needs (a no-op when they are present), builds, and
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
-#   ./setup.sh test         install (plus slurm-wlm, munge, chromium for two tests), build, run the whole test suite
-#                           in Release and again under ASan + UBSan (there without the two end-to-end scripts)
+#   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace for three tests), build, run the whole
+#                           test suite in Release and again under ASan + UBSan (there without the two end-to-end scripts)
 #   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -19,8 +19,9 @@ PACKAGES=(
   libgtest-dev
   dpkg-dev liblapack-dev libblas-dev  # Simbody's source package (apt-get source) and its build dependencies
 )
-# The one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh, and the browser of the report test.
-TEST_PACKAGES=(slurm-wlm munge chromium)
+# The one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh, the browser of the report test, and strace for
+# the kill-point test (it kills a run at its N-th write).
+TEST_PACKAGES=(slurm-wlm munge chromium strace)
 JOBS=$(nproc 2>/dev/null || echo 2)
 SIMBODY_PREFIX=${SIMBODY_PREFIX:-/opt/gripperlab/simbody}
 WERROR=OFF
@@ -47,10 +48,10 @@ install_all() {  # [extra packages...]
   deps/simbody/build.sh "$SIMBODY_PREFIX"
 }
 
-build() {  # build DIR TYPE
+build() {  # build DIR TYPE [TARGET]: all targets, or only TARGET (the quickstart and the bench need the program alone)
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGRIPPERLAB_WERROR="$WERROR" -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" \
     >/dev/null
-  cmake --build "$1" -j "$JOBS"
+  cmake --build "$1" -j "$JOBS" ${3:+--target "$3"}
 }
 
 case "${1:-}" in
@@ -61,12 +62,12 @@ case "${1:-}" in
     build build Release ;;
   quickstart)
     install_all
-    build build Release
+    build build Release gripperlab
     build/runner/gripperlab run experiments/quickstart.yaml --out out/quickstart
     echo "setup: quickstart done: open out/quickstart/report.html (results in out/quickstart/results.sqlite)" ;;
   bench)
     install_all libmujoco-dev libode-dev
-    build build Release
+    build build Release gripperlab
     tests/bench/run_simulation_bench.sh build "${2:-100}" ;;
   test)
     install_all "${TEST_PACKAGES[@]}"

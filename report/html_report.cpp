@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -370,9 +371,18 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
   }
   h += "</table><details><summary>Experiment file</summary><pre>" + html_escape(db.experiment_text(experiment)) +
        "</pre></details>" + kImageCheck + "</body></html>\n";
-  std::ofstream file(out);
-  if (!file) throw InputError(out.string() + ": cannot open the report for writing");
-  file << h;
+  // Written beside its final name, then renamed over it: a kill leaves the old report or the new one, never a part.
+  const std::filesystem::path partial = out.string() + ".partial";
+  {
+    std::ofstream file(partial, std::ios::binary);
+    if (!file) throw InputError(out.string() + ": cannot open the report for writing (as " + partial.string() + ")");
+    file << h;
+    file.close();
+    if (!file) throw InputError(partial.string() + ": the report could not be written in full");
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, out, ec);
+  if (ec) throw InputError(out.string() + ": cannot replace the report (" + ec.message() + ")");
 }
 
 }  // namespace glab

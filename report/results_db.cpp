@@ -181,9 +181,13 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(
     if (!read_only) {
       exec("PRAGMA journal_mode=WAL");
       exec("PRAGMA synchronous=NORMAL");  // WAL + NORMAL: a killed process loses no committed transaction
+      // The tables and the header's ids in one transaction: a process killed while creating the database leaves it
+      // empty (and so rebuilt by the next run), never tables without the application id.
+      Transaction create(db_);
       exec(kSchema);
       exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
       exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+      create.commit();
     } else if (empty) {
       throw InputError(file.string() + ": the results database is empty");
     }

@@ -1,6 +1,7 @@
 #include "runner/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "geometry/errors.hpp"
@@ -19,6 +20,16 @@ FingerDesign resolve_design(const DesignArgs& args) {
   for (const auto& o : args.overrides) apply_override(design, o);
   validate(design);
   return design;
+}
+
+std::ofstream open_output_file(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw InputError(path + ": cannot create its folder " + parent.string() + " (" + ec.message() + ")");
+  std::ofstream file(path);
+  if (!file) throw InputError(path + ": cannot open for writing");
+  return file;
 }
 
 void print_mesh_warnings(const std::string& source, const RepairReport& report) {

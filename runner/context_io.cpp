@@ -57,8 +57,12 @@ Task parse_task_yaml(const std::string& text, const std::string& source) {
     } else {
       const StrictMap cone(a, source, "approach", {"axis", "half_angle"});
       task.approach = Task::Approach::cone;
-      task.cone_axis_W = cone.vector3("axis", -Eigen::Vector3d::UnitZ());
-      if (!(task.cone_axis_W.norm() > 0)) throw InputError(yaml_at(source, a) + ": approach axis is zero; rule: a direction");
+      const Eigen::Vector3d axis = cone.vector3("axis", -Eigen::Vector3d::UnitZ());
+      // Scaled by its largest component before normalizing: the norm of [1e200, 1e200, 0] overflows, of 1e-200's
+      // underflows.
+      const double largest = axis.cwiseAbs().maxCoeff();
+      if (!(largest > 0)) throw InputError(cone.at("axis") + ": approach axis is zero; rule: a direction");
+      task.cone_axis_W = (axis / largest).normalized();
       task.cone_half_angle = cone.number("half_angle", 45, 0, 180, "0 <= half_angle <= 180 deg") * kDeg;
     }
   }

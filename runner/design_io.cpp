@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
+#include "runner/yaml_map.hpp"
 
 namespace glab {
 namespace {
@@ -69,14 +70,7 @@ double user_value(const FingerDesign& d, const ParameterInfo& p) {
 }
 
 FingerDesign parse_design_yaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(location(source, e.mark) + ": malformed YAML (" + e.msg + ")");
-  }
-  if (!root.IsDefined() || root.IsNull())
-    throw InputError(source + ": the design file is empty; rule: a map of design parameters");
+  const YAML::Node root = load_yaml(text, source, "design");
   if (!root.IsMap())
     throw InputError(location(source, root.Mark()) + ": a design must be a map of parameters, not a " +
                      (root.IsSequence() ? "list" : "single value"));

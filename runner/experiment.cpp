@@ -5,6 +5,7 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/finger.hpp"
+#include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
 #include "runner/yaml_map.hpp"
 #include "sim/quality_indices.hpp"
@@ -24,6 +25,9 @@ std::string key_name(const YAML::Node& key, const std::string& source) {
   if (!key.IsScalar() || key.Scalar().empty())
     throw InputError(yaml_at(source, key) + ": a name must be a non-empty text");
   const std::string& s = key.Scalar();
+  // Names become file names (the experiment's output folder, its run records): "." and ".." would name a folder above.
+  if (s == "." || s == "..")
+    throw InputError(yaml_at(source, key) + ": name '" + s + "'; rule: a plain file name, not '.' or '..'");
   for (char c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
       throw InputError(yaml_at(source, key) + ": name '" + s + "'; rule: letters, digits, '-', '_' and '.' only");
@@ -160,6 +164,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     for (const std::string* f : {&t.task, &t.scene})
       if (looks_like_path(*f) && !std::filesystem::exists(*f))
         throw InputError(d.at(f == &t.task ? "task" : "scene") + ": task '" + t.name + "': no such file " + *f);
+    if (looks_like_path(t.task)) load_task(t.task);  // a bad task file is an input error now, not a failed cell later
     e.tasks.push_back(t);
   }
   for (const auto& item : section("designs")) {

@@ -13,14 +13,48 @@ std::string yaml_at(const std::string& source, const YAML::Node& node) {
   return source + ":" + std::to_string(node.Mark().line + 1);
 }
 
+namespace {
+
+const char* node_kind(const YAML::Node& n) {
+  return n.IsSequence() ? "list" : n.IsMap() ? "map" : n.IsNull() ? "empty value" : "value";
+}
+
+// The loaders read keys as text and look each up once, so every map key in the document must be a plain scalar and
+// appear once in its map. `budget` bounds the nodes visited: aliases can make a small file a huge tree.
+void check_keys(const YAML::Node& node, const std::string& source, long& budget) {
+  if (--budget < 0) throw InputError(source + ": the file expands to more than 100000 YAML nodes; rule: at most 100000");
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& item : node) {
+      if (!item.first.IsScalar())
+        throw InputError(yaml_at(source, item.first) + ": a key is a " + node_kind(item.first) +
+                         "; rule: keys are plain names");
+      if (!seen.insert(item.first.Scalar()).second)
+        throw InputError(yaml_at(source, item.first) + ": duplicate key '" + item.first.Scalar() +
+                         "'; rule: each key once in a map");
+      check_keys(item.second, source, budget);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) check_keys(item, source, budget);
+  }
+}
+
+}  // namespace
+
 YAML::Node load_yaml(const std::string& text, const std::string& source, const std::string& what) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML (" + e.msg + ")");
   }
+  if (documents.size() > 1)
+    throw InputError(source + ": " + std::to_string(documents.size()) + " YAML documents; rule: one document per " +
+                     what + " file");
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsDefined() || root.IsNull()) throw InputError(source + ": the " + what + " file is empty");
+  long budget = 100000;
+  check_keys(root, source, budget);
   return root;
 }
 

@@ -14,7 +14,8 @@ namespace glab {
 
 // "FILE:LINE" of a node.
 std::string yaml_at(const std::string& source, const YAML::Node& node);
-// Parses YAML text; malformed or empty text throws InputError ("the <what> file is empty").
+// Parses YAML text into one document. Throws InputError for malformed or empty text, a second document, a key that is
+// not a plain scalar, a key repeated in one map, and a file whose aliases expand past 100000 nodes.
 YAML::Node load_yaml(const std::string& text, const std::string& source, const std::string& what);
 // The whole file; a missing or unreadable one throws InputError naming it.
 std::string read_text_file(const std::string& path, const std::string& what);

@@ -62,6 +62,7 @@ gripperlab_test(report_tests
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
+  runner/yaml_map_test.cpp
   runner/design_io_test.cpp
   runner/context_io_test.cpp
   runner/optimizer_test.cpp

@@ -5,13 +5,15 @@
 //                  protocol (kinematic approach to 3 mm before contact, early end of the close and the hold).
 // With --mujoco / --ode (the reference peer programs, built by tests/bench/run_simulation_bench.sh)
 // each peer runs the same reference batch right after ours, and the ratio of means is printed (the peers print
-// only a mean). Ours and the peers run in turn for --rounds rounds; each figure is the median over the rounds, and a
-// ratio is taken within each round (the machine's speed drifts between minutes) before its median is printed.
+// only a mean). Ours, the peers and the rotorcap batch run in turn for --rounds rounds; each figure is the median
+// over the rounds, and a ratio is taken within each round (the machine's speed drifts between minutes) before its
+// median is printed. With MuJoCo, the rotorcap line is followed by its ratio to MuJoCo's reference script.
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -111,22 +113,35 @@ double run_peer(const std::string& program, int grasps) {
 
 void run(const BenchArgs& args) {
   const std::size_t rounds = static_cast<std::size_t>(args.rounds);
-  if (args.scenario == "all" || args.scenario == "reference") {
-    const ReferenceSetup ref = reference_setup();
-    const GraspSimulator sim(ref.scene, ref.gripper, ref.settings, 10);
-    const std::vector<std::pair<const char*, std::string>> peers = {{"mujoco", args.mujoco}, {"ode", args.ode}};
-    std::vector<std::vector<GraspRecord>> batches;
-    std::vector<std::vector<double>> peer_ms(peers.size());  // per peer, per round
-    // Ours and each peer in turn, round after round: this machine's speed drifts by tens of percent within minutes,
-    // and a ratio is only fair between figures taken in the same minute.
-    for (std::size_t round = 0; round < rounds; ++round) {
+  const bool reference = args.scenario == "all" || args.scenario == "reference";
+  const bool rotorcap = args.scenario == "all" || args.scenario == "rotorcap-side";
+  // Each scenario's simulator is built (its fields computed) only when it runs.
+  const ReferenceSetup ref = reference_setup();
+  std::optional<GraspSimulator> ref_sim, rotorcap_sim;
+  if (reference) ref_sim.emplace(ref.scene, ref.gripper, ref.settings, 10);
+  const RotorcapSideSetup setup = rotorcap_side_setup();
+  GraspPlan plan;
+  if (rotorcap) {
+    PlannerSettings ps;
+    ps.target_count = static_cast<std::size_t>(args.grasps);
+    plan = plan_grasps(setup.scene, setup.gripper, setup.task, ps);
+    rotorcap_sim.emplace(setup.scene, setup.gripper, SimulationSettings{}, setup.task.interference_limit);
+  }
+  const std::vector<std::pair<const char*, std::string>> peers = {{"mujoco", args.mujoco}, {"ode", args.ode}};
+  std::vector<std::vector<GraspRecord>> ref_batches, rotorcap_batches;
+  std::vector<std::vector<double>> peer_ms(peers.size());  // per peer, per round
+  // Each round runs ours, each peer and the rotorcap batch in turn: this machine's speed drifts by tens of percent
+  // within minutes, and a ratio is only fair between figures taken in the same minute.
+  for (std::size_t round = 0; round < rounds; ++round) {
+    const bool verbose = args.verbose && round == 0;
+    if (reference) {
       std::mt19937 rng(1);
       std::uniform_real_distribution<double> u(-1, 1);
-      std::vector<GraspRecord>& records = batches.emplace_back();
+      std::vector<GraspRecord>& records = ref_batches.emplace_back();
       for (int k = 0; k < args.grasps; ++k) {
         const double dx = k ? 0.003 * u(rng) : 0, dy = k ? 0.003 * u(rng) : 0, dz = k ? 0.005 * u(rng) : 0;
-        records.push_back(sim.simulate(reference_grasp(dx, dy, 0.03 + dz)));
-        if (args.verbose && round == 0)
+        records.push_back(ref_sim->simulate(reference_grasp(dx, dy, 0.03 + dz)));
+        if (verbose)
           std::printf("  grasp %d: %s (%s) t=%.3f steps=%zu ms=%.1f\n", k, outcome_name(records.back().outcome),
                       records.back().end_reason.c_str(), records.back().sim_time, records.back().steps,
                       records.back().wall_ms);
@@ -134,7 +149,20 @@ void run(const BenchArgs& args) {
       for (std::size_t p = 0; p < peers.size(); ++p)
         if (!peers[p].second.empty()) peer_ms[p].push_back(run_peer(peers[p].second, args.grasps));
     }
-    report("reference", batches);
+    if (rotorcap) {
+      std::vector<GraspRecord>& records = rotorcap_batches.emplace_back();
+      for (const auto& t : plan.filtered_targets) {
+        records.push_back(rotorcap_sim->simulate(setup.scene.target.X_WO * t.X_OG));
+        if (verbose)
+          std::printf("  grasp %llu: %s (%s) close=%.3f lift=%.3f end=%.3f steps=%zu ms=%.1f\n",
+                      static_cast<unsigned long long>(t.index), outcome_name(records.back().outcome),
+                      records.back().end_reason.c_str(), records.back().close_start, records.back().lift_start,
+                      records.back().sim_time, records.back().steps, records.back().wall_ms);
+      }
+    }
+  }
+  if (reference) {
+    report("reference", ref_batches);
     for (std::size_t p = 0; p < peers.size(); ++p) {
       const auto& [name, program] = peers[p];
       if (program.empty()) continue;
@@ -146,11 +174,11 @@ void run(const BenchArgs& args) {
       std::vector<double> ratio, ratio_without_hull, ours;
       for (std::size_t r = 0; r < rounds; ++r) {
         double hull = 0;
-        for (const auto& rec : batches[r]) hull += rec.wrench_ms;
-        const double mean = mean_ms(batches[r]);
+        for (const auto& rec : ref_batches[r]) hull += rec.wrench_ms;
+        const double mean = mean_ms(ref_batches[r]);
         ours.push_back(mean);
         ratio.push_back(mean / peer_ms[p][r]);
-        ratio_without_hull.push_back((mean - hull / static_cast<double>(batches[r].size())) / peer_ms[p][r]);
+        ratio_without_hull.push_back((mean - hull / static_cast<double>(ref_batches[r].size())) / peer_ms[p][r]);
       }
       std::printf("peer=%s ms_per_grasp_mean=%.1f gripperlab_ms_per_grasp_mean=%.1f ratio=%.2f ratio_min=%.2f "
                   "ratio_max=%.2f ratio_without_wrench_hull=%.2f rounds=%zu\n",
@@ -160,28 +188,18 @@ void run(const BenchArgs& args) {
       std::fflush(stdout);
     }
   }
-  if (args.scenario == "all" || args.scenario == "rotorcap-side") {
-    const RotorcapSideSetup setup = rotorcap_side_setup();
-    const Scene& scene = setup.scene;
-    const Gripper& gripper = setup.gripper;
-    const Task& task = setup.task;
-    PlannerSettings ps;
-    ps.target_count = static_cast<std::size_t>(args.grasps);
-    const GraspPlan plan = plan_grasps(scene, gripper, task, ps);
-    const GraspSimulator sim(scene, gripper, SimulationSettings{}, task.interference_limit);
-    std::vector<std::vector<GraspRecord>> batches;
-    for (std::size_t round = 0; round < rounds; ++round) {
-      std::vector<GraspRecord>& records = batches.emplace_back();
-      for (const auto& t : plan.filtered_targets) {
-        records.push_back(sim.simulate(scene.target.X_WO * t.X_OG));
-        if (args.verbose && round == 0)
-          std::printf("  grasp %llu: %s (%s) close=%.3f lift=%.3f end=%.3f steps=%zu ms=%.1f\n",
-                      static_cast<unsigned long long>(t.index), outcome_name(records.back().outcome),
-                      records.back().end_reason.c_str(), records.back().close_start, records.back().lift_start,
-                      records.back().sim_time, records.back().steps, records.back().wall_ms);
-      }
+  if (rotorcap) {
+    report("rotorcap-side", rotorcap_batches);
+    // Our own protocol on the rotorcap against MuJoCo's reference script, ratio of means within each round.
+    const std::vector<double>& mujoco = peer_ms[0];
+    if (reference && !args.mujoco.empty() &&
+        std::all_of(mujoco.begin(), mujoco.end(), [](double ms) { return ms > 0; })) {
+      std::vector<double> ratio;
+      for (std::size_t r = 0; r < rounds; ++r) ratio.push_back(mean_ms(rotorcap_batches[r]) / mujoco[r]);
+      std::printf("rotorcap-side/mujoco-reference ratio=%.2f ratio_min=%.2f ratio_max=%.2f rounds=%zu\n",
+                  median(ratio), *std::min_element(ratio.begin(), ratio.end()),
+                  *std::max_element(ratio.begin(), ratio.end()), rounds);
     }
-    report("rotorcap-side", batches);
   }
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <fstream>
 #include <string>
 
 #include <vector>
@@ -9,6 +10,7 @@
 #include "geometry/finger.hpp"
 #include "geometry/mesh_repair.hpp"
 #include "geometry/scene.hpp"
+#include "sim/grasp_planner.hpp"
 
 namespace glab {
 
@@ -52,6 +54,14 @@ struct LoadedContext {
 };
 void add_context_options(CLI::App& cmd, ContextArgs& args);
 LoadedContext load_context(const ContextArgs& args);  // throws InputError
+
+// When the planner ran out of tries before `requested` filtered targets: one warning line on stderr saying how many it
+// found and why most candidates were rejected (plan and simulate).
+void warn_if_plan_short(const PlanStats& s, std::size_t requested, const Gripper& gripper);
+
+// An output file opened for writing, its folder made first (as `run` makes its --out folder); InputError naming the
+// path when it cannot be.
+std::ofstream open_output_file(const std::string& path);
 
 // Prints "warning: SOURCE: ..." lines for a repair report, on stderr.
 void print_mesh_warnings(const std::string& source, const RepairReport& report);

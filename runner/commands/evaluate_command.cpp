@@ -31,8 +31,7 @@ void run(const EvaluateArgs& args) {
   j["seed"] = s.seed;
   j["threads"] = s.threads;
   if (!args.out.empty()) {
-    std::ofstream file(args.out);
-    if (!file) throw InputError(args.out + ": cannot open for writing");
+    std::ofstream file = open_output_file(args.out);
     nlohmann::json full = evaluation_to_json(e, true);
     full.update(j);
     file << full.dump(1) << "\n";

@@ -140,8 +140,7 @@ void run(const PlanArgs& args) {
     out["X_WO"] = {{"position", vec(scene.target.X_WO.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
     for (const auto& g : plan.filtered_targets) out["filtered_targets"].push_back(grasp_json(g));
     for (const auto& g : plan.filtered_samples) out["filtered_samples"].push_back(grasp_json(g));
-    std::ofstream file(args.out);
-    if (!file) throw InputError(args.out + ": cannot open for writing");
+    std::ofstream file = open_output_file(args.out);
     file << out.dump(1) << "\n";
   }
   if (args.json) {
@@ -159,14 +158,17 @@ void run(const PlanArgs& args) {
     std::printf("targets   %zu, filtered %zu of %zu requested\n", s.targets, s.filtered_targets, args.targets);
     if (!args.out.empty()) std::printf("wrote %s\n", args.out.c_str());
   }
-  if (s.budget_exhausted)
-    std::cerr << "warning: only " << s.filtered_targets << " of " << args.targets << " targets after " << s.tries
-              << " tries (the budget); most candidates were rejected as " << s.dominant_rejection()
-              << " (jaw opening " << gripper.design.min_opening() << " to " << gripper.design.max_opening()
-              << " m)\n";
+  warn_if_plan_short(s, args.targets, gripper);
 }
 
 }  // namespace
+
+void warn_if_plan_short(const PlanStats& s, std::size_t requested, const Gripper& gripper) {
+  if (!s.budget_exhausted) return;
+  std::cerr << "warning: only " << s.filtered_targets << " of " << requested << " targets after " << s.tries
+            << " tries (the budget); most candidates were rejected as " << s.dominant_rejection() << " (jaw opening "
+            << gripper.design.min_opening() << " to " << gripper.design.max_opening() << " m)\n";
+}
 
 void add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();

@@ -88,8 +88,8 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   ex->add_option("--csv", *csv_dir, "Folder for evaluations.csv and grasps.csv");
   ex->add_flag("--digest", *digest, "Print a hash of every result (timings left out): equal digests, equal results");
   ex->callback([export_db, csv_dir, digest] {
+    if (csv_dir->empty() && !*digest) throw CLI::ValidationError("export: give --csv DIR or --digest");  // usage: exit 1
     const ResultsDb db(database_of(*export_db), true);
-    if (csv_dir->empty() && !*digest) throw InputError("export: give --csv DIR or --digest");
     if (*digest) std::printf("%s\n", db.results_digest().c_str());
     if (!csv_dir->empty()) {
       db.export_csv(*csv_dir);
@@ -125,8 +125,7 @@ void add_run_commands(CLI::App& app, int& exit_code) {
     const Comparison c = compare_results(a, b, (*cmp)[2]);
     std::printf("%s", comparison_text(c).c_str());
     if (!(*cmp)[3].empty()) {
-      std::ofstream file((*cmp)[3]);
-      if (!file) throw InputError((*cmp)[3] + ": cannot open for writing");
+      std::ofstream file = open_output_file((*cmp)[3]);
       file << comparison_html(c, (*cmp)[0], (*cmp)[1]);
       std::printf("wrote %s\n", (*cmp)[3].c_str());
     }

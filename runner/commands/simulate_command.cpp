@@ -37,6 +37,7 @@ void run(const SimulateArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const GraspPlan plan = plan_grasps(ctx.scene, ctx.gripper, ctx.task, ps);
   const auto t1 = std::chrono::steady_clock::now();
+  warn_if_plan_short(plan.stats, args.grasps, ctx.gripper);
   const GraspSimulator simulator(ctx.scene, ctx.gripper, SimulationSettings{}, ctx.task.interference_limit);
   std::vector<Eigen::Isometry3d> poses;
   for (const auto& g : plan.filtered_targets) poses.push_back(ctx.scene.target.X_WO * g.X_OG);
@@ -74,8 +75,7 @@ void run(const SimulateArgs& args) {
       g["X_WG"] = pose_to_json(poses[i]);
       out["records"].push_back(g);
     }
-    std::ofstream file(args.out);
-    if (!file) throw InputError(args.out + ": cannot open for writing");
+    std::ofstream file = open_output_file(args.out);
     file << out.dump(1) << "\n";
   }
   if (args.json) {
@@ -88,7 +88,7 @@ void run(const SimulateArgs& args) {
               records.size(), threads, std::chrono::duration<double>(t3 - t2).count(), median_ms);
   std::printf("outcomes ");
   for (const auto& [name, count] : outcomes) std::printf(" %s %d", name.c_str(), count);
-  std::printf("\n");
+  std::printf(outcomes.empty() ? " none (no grasp was simulated)\n" : "\n");
   if (!args.out.empty()) std::printf("wrote %s\n", args.out.c_str());
 }
 

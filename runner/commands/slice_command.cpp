@@ -34,8 +34,7 @@ void run(const SliceArgs& args) {
     if (p2 == p1) throw InputError("--param2: '" + args.second.param + "' is already --param");
   }
   const std::vector<double> v1 = axis_values(args.first), v2 = p2 ? axis_values(args.second) : std::vector<double>{0};
-  std::ofstream csv(args.out);
-  if (!csv) throw InputError(args.out + ": cannot open for writing");
+  std::ofstream csv = open_output_file(args.out);
   csv << args.first.param << (p2 ? "," + args.second.param : std::string());
   for (const char* k : {"S", "R", "C", "W", "A"}) csv << "," << k << "," << k << "_low," << k << "_high";
   csv << ",V,zeta,Q,valid,successes,interferences,simulated,unstable\n";

@@ -30,8 +30,7 @@ void run(const SweepArgs& args) {
                                   [&](std::size_t done, std::size_t total) { progress(done, total); });
   progress.finish();
 
-  std::ofstream csv(args.out);
-  if (!csv) throw InputError(args.out + ": cannot open for writing");
+  std::ofstream csv = open_output_file(args.out);
   for (const auto& a : axes) csv << a.axis << (a.axis == "roll" || a.axis == "yaw" ? "_deg," : "_m,");
   csv << "outcome,class,end_reason\n";
   for (std::size_t i = 1; i < r.records.size(); ++i) {

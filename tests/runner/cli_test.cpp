@@ -110,6 +110,14 @@ TEST(Cli, PlanThatCannotGraspSaysWhy) {
   EXPECT_NE(r.err.find("too_wide"), std::string::npos) << r.err;
 }
 
+TEST(Cli, SimulateWithNoTargetsWarnsAsPlanDoes) {
+  const CommandResult r = run_gripperlab("simulate --object box --set stroke=0.01 -n 10");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.err.find("only 0 of 10 targets"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("too_wide"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("outcomes  none (no grasp was simulated)"), std::string::npos) << r.out;
+}
+
 TEST(Cli, SimulateCountsEveryOutcome) {
   const auto dir = test::temp_dir();
   const CommandResult r = run_gripperlab("simulate --object cylinder --task side -n 3 --threads 2 --json --out " +
@@ -221,9 +229,12 @@ TEST(Cli, SliceWritesOneRowPerPoint) {
 
 TEST(Cli, SweepClassifiesEveryOffsetGrasp) {
   const auto dir = test::temp_dir();
+  // Into a folder that does not exist yet: made, as run makes its --out folder.
+  const auto csv = dir / "not" / "yet" / "w.csv";
   const CommandResult r = run_gripperlab("sweep --object cylinder --task side --offset x:0:0.004:0.002 --json --out " +
-                                         (dir / "w.csv").string());
+                                         csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(csv));
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["grasps"].get<int>(), 3);
   int total = 0;
@@ -291,6 +302,10 @@ TEST(Cli, RunBadInputIsOneLineNamingTheFile) {
   const CommandResult not_db = run_gripperlab("export " + (dir / "e.yaml").string() + " --digest");
   EXPECT_EQ(not_db.status, 2);
   EXPECT_NE(not_db.err.find("e.yaml: "), std::string::npos) << not_db.err;
+  // export with nothing to do is a usage error (exit 1), not bad input (exit 2).
+  const CommandResult nothing = run_gripperlab("export " + (dir / "e.yaml").string());
+  EXPECT_EQ(nothing.status, 1);
+  EXPECT_NE(nothing.err.find("give --csv DIR or --digest"), std::string::npos) << nothing.err;
 }
 
 TEST(Cli, InvalidDesignWithJsonSaysValidFalse) {
@@ -313,6 +328,69 @@ TEST(Cli, MeshInfoReportsBuiltinAndPaperMeshes) {
   EXPECT_EQ(p.status, 0);
   EXPECT_NE(p.err.find("warning: " + pump.string() + ": mesh is not watertight: 402 open edges"), std::string::npos)
       << p.err;
+}
+
+
+// A key that is not a plain name, a repeated key, or a second document: one line, exit 2, in any YAML file the user
+// gives, including a task file an experiment refers to.
+TEST(Cli, YamlKeysThatAreNotPlainOrRepeatedAreOneLineAndExit2) {
+  const auto dir = test::temp_dir();
+  const auto expect_refused = [&](const std::string& args, const std::string& expected) {
+    const CommandResult r = run_gripperlab(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  std::ofstream(dir / "k.yaml") << "name: x\n[a]: 1\n";
+  expect_refused("finger --design " + (dir / "k.yaml").string(), "k.yaml:2: a key is a list");
+  std::ofstream(dir / "twice.yaml") << "length: 0.1\nlength: 0.12\n";
+  expect_refused("finger --design " + (dir / "twice.yaml").string(), "twice.yaml:2: duplicate key 'length'");
+  std::ofstream(dir / "two-docs.yaml") << "length: 0.1\n---\nlength: 0.12\n";
+  expect_refused("finger --design " + (dir / "two-docs.yaml").string(), "two-docs.yaml: 2 YAML documents");
+  std::ofstream(dir / "designs.yaml") << "name: tiny\nobjects: {cyl: {object: cylinder}}\ntasks: {side: {}}\n"
+                                         "designs:\n  flat: {}\n  flat: {set: {length: 0.12}}\n"
+                                         "studies: [{kind: evaluate}]\n";
+  expect_refused("run " + (dir / "designs.yaml").string() + " --dry-run", "designs.yaml:6: duplicate key 'flat'");
+  std::ofstream(dir / "t.yaml") << "name: odd\n{approach: side}: 1\n";
+  std::ofstream(dir / "task-ref.yaml") << "name: tiny\nobjects: {cyl: {object: cylinder}}\n"
+                                          "tasks: {odd: {task: t.yaml}}\ndesigns: {flat: {}}\n"
+                                          "studies: [{kind: evaluate}]\n";
+  expect_refused("run " + (dir / "task-ref.yaml").string() + " --dry-run", "t.yaml:2: a key is a map");
+}
+
+
+// Kill points while the results database is made: strace kills a run at its N-th pwrite64 (SQLite's writes) for every
+// N up to 40, which covers the database's creation and first cells; the next run must finish, and the database must
+// then export the uninterrupted run's digest. Skipped without strace.
+TEST(Cli, RunKilledAtEachOfItsFirstDatabaseWritesResumesToTheSameResults) {
+  if (std::system("strace -V >/dev/null 2>&1") != 0) GTEST_SKIP() << "strace is not installed";
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "e.yaml") << "name: tiny\ngrasps: 1\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                                   "tasks: {side: {task: side}}\ndesigns: {flat: {}, cut: {set: {cut_depth: 0.01}}}\n"
+                                   "studies: [{kind: evaluate}]\n";
+  const std::string exp = (dir / "e.yaml").string();
+  const auto digest_of = [](const std::string& out) {
+    const CommandResult d = run_gripperlab("export " + out + " --digest");
+    EXPECT_EQ(d.status, 0) << d.err;
+    return d.out;
+  };
+  const std::string reference = (dir / "reference").string();
+  ASSERT_EQ(run_gripperlab("run " + exp + " --no-report --out " + reference).status, 0);
+  const std::string expected = digest_of(reference);
+  ASSERT_FALSE(expected.empty());
+  int killed = 0;
+  for (int n = 1; n <= 40; ++n) {
+    const std::string out = (dir / ("killed-" + std::to_string(n))).string();
+    const std::string strace = "strace -f -o /dev/null -e trace=pwrite64 -e inject=pwrite64:signal=KILL:when=" +
+                               std::to_string(n) + " " + std::string(GRIPPERLAB_EXE);
+    const std::string cmd = strace + " run " + exp + " --no-report --out " + out + " >/dev/null 2>&1";
+    const int raw = std::system(cmd.c_str());
+    if (!(WIFEXITED(raw) && WEXITSTATUS(raw) == 0)) ++killed;
+    const CommandResult resumed = run_gripperlab("run " + exp + " --no-report --out " + out);
+    ASSERT_EQ(resumed.status, 0) << "killed at write " << n << ": " << resumed.err;
+    EXPECT_EQ(digest_of(out), expected) << "killed at write " << n;
+  }
+  EXPECT_GT(killed, 20);  // the kills did land: the run writes more than 20 times
 }
 
 }  // namespace

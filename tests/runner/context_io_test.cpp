@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <numbers>
 
 #include "../test_support.hpp"
@@ -31,6 +33,20 @@ TEST(ContextIo, TaskFileWithACone) {
   EXPECT_DOUBLE_EQ(t.interference_limit, 1);
   EXPECT_TRUE(t.allows(Eigen::Vector3d(1, 0, -1)));
   EXPECT_FALSE(t.allows(Eigen::Vector3d(0, 0, -1)));
+}
+
+// An axis of huge or tiny components is a direction like any other: its norm must not overflow or underflow.
+TEST(ContextIo, ConeAxesOfExtremeMagnitudeAreTheirDirections) {
+  for (const char* axis : {"[1e200, 1e200, 0]", "[1e-200, 1e-200, 0]", "[1.7e308, 1.7e308, 0]"}) {
+    const Task t = parse_task_yaml(std::string("approach: {axis: ") + axis + ", half_angle: 10}\n", "t.yaml");
+    EXPECT_NEAR(t.cone_axis_W.x(), std::sqrt(0.5), 1e-15) << axis;
+    EXPECT_NEAR(t.cone_axis_W.y(), std::sqrt(0.5), 1e-15) << axis;
+    EXPECT_TRUE(t.allows(Eigen::Vector3d(1, 1, 0))) << axis;
+    EXPECT_FALSE(t.allows(Eigen::Vector3d(1, 0, 0))) << axis;  // 45 deg off a 10 deg cone
+  }
+  EXPECT_NE(error_of([] { parse_task_yaml("approach: {axis: [0, 0, 0]}\n", "t.yaml"); })
+                .find("t.yaml:1: approach axis is zero"),
+            std::string::npos);
 }
 
 TEST(ContextIo, BadTaskFilesNameLineKeyAndRule) {

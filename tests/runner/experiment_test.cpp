@@ -94,6 +94,9 @@ TEST(Experiment, MalformedFilesNameTheFileLineKeyAndRule) {
       {with("{object: box}", "{object: meshes/missing.stl}"), {"test.yaml:5:", "no such file", "missing.stl"}},
       {with("flat: {}", "flat: {molded: true}"), {"test.yaml:16:", "molded", "plain designs"}},
       {with("name: matrix", "name: two words"), {"test.yaml:1:", "name 'two words'", "rule:"}},
+      {with("name: matrix", "name: \"..\""), {"test.yaml:1:", "name '..'", "not '.' or '..'"}},
+      {with("name: matrix", "name: ."), {"test.yaml:1:", "name '.'", "not '.' or '..'"}},
+      {with("flat: {}", "flat: {}\n  flat: {}"), {"test.yaml:", "duplicate key 'flat'", "each key once"}},
   };
   for (const Case& c : cases) {
     const std::string err = test::error_of([&] { parse(c.text); });

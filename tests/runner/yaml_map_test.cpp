@@ -1,0 +1,62 @@
+// runner/yaml_map.cpp: what every YAML loader (design, task, scene, experiment) refuses at the root, with the file
+// and line, before a key is read as text.
+#include "runner/yaml_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    load_yaml(text, "k.yaml", "design");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LoadYaml, AKeyThatIsAListOrAMapIsRefusedWithItsLine) {
+  EXPECT_EQ(error_of("name: x\n[a]: 1\n"), "k.yaml:2: a key is a list; rule: keys are plain names");
+  EXPECT_EQ(error_of("name: x\nouter:\n  {a: 1}: 2\n"), "k.yaml:3: a key is a map; rule: keys are plain names");
+  EXPECT_EQ(error_of("items:\n  - {? [1, 2] : 3}\n"), "k.yaml:2: a key is a list; rule: keys are plain names");
+}
+
+TEST(LoadYaml, ARepeatedKeyIsRefusedAtItsSecondPlace) {
+  EXPECT_EQ(error_of("length: 0.1\nwidth: 0.02\nlength: 0.2\n"),
+            "k.yaml:3: duplicate key 'length'; rule: each key once in a map");
+  EXPECT_EQ(error_of("designs:\n  a: {file: x.yaml}\n  a: {file: y.yaml}\n"),
+            "k.yaml:3: duplicate key 'a'; rule: each key once in a map");
+  EXPECT_EQ(error_of("a: 1\nb: 1\n"), "");  // equal values under different keys are fine
+}
+
+TEST(LoadYaml, ASecondDocumentIsRefused) {
+  EXPECT_EQ(error_of("length: 0.1\n---\nlength: 0.2\n"), "k.yaml: 2 YAML documents; rule: one document per design file");
+  EXPECT_EQ(error_of("---\nlength: 0.1\n"), "");  // one document with its start marker
+}
+
+TEST(LoadYaml, AliasesThatExpandPastTheLimitAreRefused) {
+  // Each level lists the previous one ten times: 10^6 nodes from a few lines.
+  std::ostringstream text;
+  text << "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i <= 6; ++i) {
+    text << "a" << i << ": &a" << i << " [*a" << i - 1;
+    for (int k = 1; k < 10; ++k) text << ", *a" << i - 1;
+    text << "]\n";
+  }
+  EXPECT_EQ(error_of(text.str()), "k.yaml: the file expands to more than 100000 YAML nodes; rule: at most 100000");
+}
+
+TEST(LoadYaml, MalformedAndEmptyTextAreRefused) {
+  EXPECT_EQ(error_of(""), "k.yaml: the design file is empty");
+  EXPECT_NE(error_of("a: [1, 2\n").find("k.yaml:"), std::string::npos);
+  EXPECT_NE(error_of("a: [1, 2\n").find("malformed YAML"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glab
