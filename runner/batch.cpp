@@ -13,6 +13,7 @@
 #include "geometry/objects.hpp"
 #include "report/results_db.hpp"
 #include "runner/commands/evaluation_io.hpp"
+#include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
 #include "runner/optimizer.hpp"
 #include "runner/sweep.hpp"
@@ -30,6 +31,18 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 std::string content_of(const std::string& name_or_path, const std::string& what) {
   if (!looks_like_path(name_or_path)) return name_or_path;
   return "file:" + content_hash(read_text_file(name_or_path, what));
+}
+
+// A built-in scene's name, or the hash of the scene file's text and of the bytes of every mesh file it names.
+std::string scene_content_of(const std::string& name_or_path) {
+  if (!looks_like_path(name_or_path)) return name_or_path;
+  const std::string text = read_text_file(name_or_path, "scene");
+  std::string all = text;
+  for (const std::string& mesh : scene_mesh_files(text, name_or_path)) {
+    all += '\0' + mesh + '\0';
+    all += read_text_file(mesh, "neighbour mesh");
+  }
+  return "file:" + content_hash(all);
 }
 
 std::string mesh_hash(const TriangleMesh& m) {
@@ -91,7 +104,7 @@ class KeyMaker {
     json j = {{"version", kSimulationVersion},
               {"object", it->second},
               {"task", content_of(c.task->task, "task")},
-              {"scene", content_of(c.task->scene, "scene")},
+              {"scene", scene_content_of(c.task->scene)},
               {"grasp", c.task->grasp},
               {"molded", c.design->molded},
               {"stress_limit", e_.stress_limit},

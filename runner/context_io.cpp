@@ -152,6 +152,16 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source, const
   return scene;
 }
 
+std::vector<std::string> scene_mesh_files(const std::string& text, const std::string& source) {
+  const YAML::Node root = load_yaml(text, source, "scene");
+  std::vector<std::string> files;
+  if (!root.IsMap() || !root["neighbours"] || !root["neighbours"].IsSequence()) return files;
+  for (const auto& item : root["neighbours"])
+    if (item.IsMap() && item["object"] && item["object"].IsScalar() && looks_like_path(item["object"].Scalar()))
+      files.push_back(item["object"].Scalar());
+  return files;
+}
+
 Scene load_scene(const std::string& name_or_path, const SceneObject& target, const LoadOptions& mesh_options) {
   if (!looks_like_path(name_or_path)) return builtin_scene(name_or_path, target);
   return parse_scene_yaml(read_text_file(name_or_path, "scene"), name_or_path, target, mesh_options);

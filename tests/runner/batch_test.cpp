@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "../test_support.hpp"
+#include "geometry/mesh_io.hpp"
+#include "geometry/shapes.hpp"
 #include "report/results_db.hpp"
 #include "runner/commands/evaluation_io.hpp"
 
@@ -87,6 +89,24 @@ TEST(Batch, ChangingOneDesignRerunsOnlyItsCells) {
   EXPECT_EQ(s.evaluations_simulated, 1u);
   EXPECT_EQ(s.cells_done, 2u);  // evaluate/cut, and slice/cut whose definition names the design
   EXPECT_EQ(s.cells_cached, 3u);
+}
+
+// A scene file names a neighbour's mesh by path: the cell's key holds that mesh's bytes, not only the scene's text.
+TEST(Batch, ChangingAMeshAScenePointsToRerunsItsCells) {
+  const auto dir = test::temp_dir();
+  save_stl(make_box(Eigen::Vector3d(0.03, 0.03, 0.03)), dir / "neighbour.stl");
+  std::ofstream(dir / "scene.yaml") << "neighbours:\n  - {object: " << (dir / "neighbour.stl").string()
+                                    << ", pose: {position: [0.2, 0.2, 0.015], rpy: [0, 0, 0]}}\n";
+  const std::string text = "name: scene-mesh\ngrasps: 2\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                           "tasks: {side: {task: side, scene: scene.yaml}}\ndesigns: {flat: {}}\n"
+                           "studies: [{kind: evaluate}]\n";
+  const BatchSummary first = run(write_experiment(dir, text), dir / "out");
+  ASSERT_EQ(first.cells_done, 1u) << (first.failures.empty() ? "" : first.failures[0]);
+  EXPECT_EQ(run(write_experiment(dir, text), dir / "out").cells_cached, 1u);  // nothing changed: served
+  save_stl(make_box(Eigen::Vector3d(0.03, 0.03, 0.04)), dir / "neighbour.stl");  // same scene text, new mesh bytes
+  const BatchSummary changed = run(write_experiment(dir, text), dir / "out");
+  EXPECT_EQ(changed.cells_cached, 0u);
+  EXPECT_EQ(changed.cells_done, 1u);
 }
 
 TEST(Batch, ShardsMergedEqualOneRunForAnyThreadCount) {
