@@ -115,9 +115,11 @@ void validate(const FingerDesign& d) {
     if (!std::isfinite(d.*(p.field)))
       throw InputError(shown(p, d.*(p.field)) + ": rule: " + p.name + " must be a finite number");
   const Range ranges[] = {
-      {"length", 0, 1, true, false, "0 < length <= 1 m (lengths are in metres)"},
-      {"width", 0, 0.5, true, false, "0 < width <= 0.5 m (lengths are in metres)"},
-      {"depth", 0, 0.5, true, false, "0 < depth <= 0.5 m (lengths are in metres)"},
+      // A printable finger is at least 1 mm in each direction; below that the mesh's welding (at 1 nm) and the
+      // 0.2 mm wall rule stop making sense.
+      {"length", kMinFingerSize, 1, false, false, "1 mm <= length <= 1 m (lengths are in metres)"},
+      {"width", kMinFingerSize, 0.5, false, false, "1 mm <= width <= 0.5 m (lengths are in metres)"},
+      {"depth", kMinFingerSize, 0.5, false, false, "1 mm <= depth <= 0.5 m (lengths are in metres)"},
       {"chamfer_depth", 0, 1, false, false, "0 <= chamfer_depth <= 1 (a ratio of the width)"},
       {"chamfer_angle", 0, 90 * kDeg, false, false, "0 <= chamfer_angle <= 90 deg"},
       {"tcp_offset", 0, 1, false, false, "0 <= tcp_offset <= 1 m"},

@@ -55,6 +55,7 @@ const ParameterInfo* find_finger_parameter(const std::string& name);
 
 // Walls behind a cutout thinner than this are rejected: a printed wall needs material.
 inline constexpr double kMinWallThickness = 0.2e-3;  // m
+inline constexpr double kMinFingerSize = 1e-3;       // m: the least length, width and depth validate() accepts
 
 // Throws InputError naming the parameter, its value (degrees for angles) and the rule it breaks.
 void validate(const FingerDesign& design);

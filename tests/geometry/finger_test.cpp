@@ -125,6 +125,32 @@ TEST(Finger, RandomValidDesignsAreClosedAndOutward) {
   EXPECT_GE(valid, 100);
 }
 
+// Every design validate() accepts at the least sizes builds a closed mesh (a failed invariant would end the test).
+TEST(Finger, DesignsAtTheLeastSizeAreClosed) {
+  std::mt19937 rng(7);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  int valid = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    FingerDesign d;
+    const double sizes[] = {kMinFingerSize, 1.2 * kMinFingerSize, 2 * kMinFingerSize};
+    d.length = sizes[trial % 3];
+    d.width = sizes[(trial / 3) % 3];
+    d.depth = sizes[(trial / 9) % 3];
+    d.chamfer_depth = trial % 2 ? uniform(0, 1) : 0.0;
+    d.chamfer_angle = uniform(0, 90) * kDeg;
+    d.tcp_offset = uniform(0, d.length);
+    d.cut_depth = trial % 4 < 2 ? uniform(0, d.width) : 0.0;
+    d.cut_angle = uniform(0, 179) * kDeg;
+    d.cut_tilt = uniform(-90, 90) * kDeg;
+    if (!error_of(d).empty()) continue;
+    ++valid;
+    const TriangleMesh m = make_finger_mesh(d, {uniform(0.2e-3, 2e-3)});
+    ASSERT_TRUE(count_edges(m).closed_manifold()) << "trial " << trial;
+    ASSERT_GT(signed_volume(m), 0) << "trial " << trial;
+  }
+  EXPECT_GE(valid, 150);
+}
+
 TEST(Finger, FaceResolutionRefinesOnlyTheGraspingFace) {
   const FingerDesign d;
   auto count = [&](double res, bool face) {
@@ -159,7 +185,14 @@ TEST(Finger, InvalidDesignsNameTheParameterValueAndRule) {
   EXPECT_NE(wall.find("after the chamfer"), std::string::npos) << wall;
   d = {};
   d.length = -0.1;
-  EXPECT_NE(error_of(d).find("length = -0.1 m is out of range; rule: 0 < length"), std::string::npos);
+  EXPECT_NE(error_of(d).find("length = -0.1 m is out of range; rule: 1 mm <= length"), std::string::npos);
+  // Too small to print (and, below the weld tolerance, to mesh): refused with the rule, never an internal invariant.
+  d = {};
+  d.depth = 1e-10;
+  EXPECT_NE(error_of(d).find("depth = 1e-10 m is out of range; rule: 1 mm <= depth"), std::string::npos) << error_of(d);
+  d = {};
+  d.width = 1e-300;  // once blamed on the chamfer
+  EXPECT_NE(error_of(d).find("width = 1e-300 m is out of range; rule: 1 mm <= width"), std::string::npos) << error_of(d);
   d = {};
   d.cut_angle = 180 * kDeg;
   EXPECT_NE(error_of(d).find("cut_angle = 180 deg"), std::string::npos);

@@ -110,6 +110,13 @@ TEST(Cli, PlanThatCannotGraspSaysWhy) {
   EXPECT_NE(r.err.find("too_wide"), std::string::npos) << r.err;
 }
 
+TEST(Cli, AFingerTooSmallToMeshIsRefusedWithTheRule) {
+  const CommandResult r = run_gripperlab("finger --set depth=1e-10");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("depth = 1e-10 m is out of range; rule: 1 mm <= depth"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal invariant"), std::string::npos) << r.err;
+}
+
 TEST(Cli, SimulateWithNoTargetsWarnsAsPlanDoes) {
   const CommandResult r = run_gripperlab("simulate --object box --set stroke=0.01 -n 10");
   EXPECT_EQ(r.status, 0);
