@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <csignal>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -480,7 +482,46 @@ bool in_shard(const Cell& c, const BatchOptions& o) { return c.ordinal % o.shard
 
 std::filesystem::path results_path(const std::filesystem::path& out) { return out / "results.sqlite"; }
 
+namespace {
+
+volatile std::sig_atomic_t stop_signal = 0;
+
+void on_stop_signal(int sig) {
+  if (stop_signal) {  // the second one: stop now
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  stop_signal = sig;
+  const char msg[] = "\ngripperlab: stopping after the current cell (again to stop at once)\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+}
+
+// SIGINT and SIGTERM handled while a batch runs, the previous handlers restored after it.
+class StopSignals {
+ public:
+  StopSignals() {
+    stop_signal = 0;
+    struct sigaction a {};
+    a.sa_handler = on_stop_signal;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  int received() const { return stop_signal; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+}  // namespace
+
 BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
+  const StopSignals signals;
   const auto start = Clock::now();
   const std::vector<Cell> cells = expand_cells(e);
   KeyMaker keys(e);
@@ -513,6 +554,7 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
   BatchProgress progress(summary.cells_in_shard, planned, o.progress);
   std::size_t planned_done = 0;
   for (std::size_t i = 0; i < cells.size(); ++i) {
+    if ((summary.interrupted_by = signals.received())) break;
     const Cell& c = cells[i];
     if (!in_shard(c, o)) continue;
     if (const auto stored = db.cell(cell_keys[i])) {
@@ -537,7 +579,9 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
     }
   }
   progress.finish();
+  if (!summary.interrupted_by) summary.interrupted_by = signals.received();  // during the last cell
   summary.seconds = since(start);
+  if (summary.interrupted_by) run["interrupted"] = summary.interrupted_by == SIGINT ? "SIGINT" : "SIGTERM";
   run["seconds"] = summary.seconds;
   run["cells_done"] = summary.cells_done;
   run["cells_cached"] = summary.cells_cached;

@@ -41,11 +41,16 @@ struct BatchSummary {
   std::size_t grasps_simulated = 0;
   double seconds = 0;
   std::vector<std::string> failures;  // "cell label: message"
+  // SIGINT or SIGTERM, when one stopped the run after its current cell (the run record says "interrupted"); else 0.
+  int interrupted_by = 0;
 };
 
 // The database of an output folder.
 std::filesystem::path results_path(const std::filesystem::path& out);
 
+// Runs the shard's cells that the database does not hold yet. While it runs, SIGINT and SIGTERM stop it cleanly: the
+// current cell finishes (each is committed in its own transactions), the run record is marked interrupted, and the
+// summary says which signal; a second signal ends the process at once (a kill is safe too: the next run resumes).
 BatchSummary run_batch(const Experiment& experiment, const BatchOptions& options);
 
 // For --dry-run: one line per cell of the shard (ordinal, label, planned evaluations and grasps, whether the

@@ -1,5 +1,6 @@
 // gripperlab run | export | merge | report | compare: experiment batches and their results database.
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <filesystem>
@@ -53,6 +54,12 @@ int run(const RunArgs& args) {
               s.cells_failed, s.evaluations_simulated, s.evaluations_cached, s.grasps_simulated, s.seconds);
   for (const auto& f : s.failures) std::fprintf(stderr, "gripperlab: error: cell %s\n", f.c_str());
   std::printf("results %s\n", results_path(o.out).string().c_str());
+  if (s.interrupted_by) {
+    std::fprintf(stderr, "gripperlab: interrupted by %s after %zu of %zu cells; run it again to resume\n",
+                 s.interrupted_by == SIGINT ? "SIGINT" : "SIGTERM", s.cells_done + s.cells_cached + s.cells_failed,
+                 s.cells_in_shard);
+    return 128 + s.interrupted_by;  // 130 for SIGINT, 143 for SIGTERM, as a shell reports a process they ended
+  }
   if (!args.no_report) {
     const ResultsDb db(results_path(o.out), true);
     const std::filesystem::path report = o.out / "report.html";

@@ -1,5 +1,7 @@
 // The executable end to end: exit codes, one-line errors, JSON output, STL export.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -371,6 +373,11 @@ TEST(Cli, YamlKeysThatAreNotPlainOrRepeatedAreOneLineAndExit2) {
 // then export the uninterrupted run's digest. Skipped without strace.
 TEST(Cli, RunKilledAtEachOfItsFirstDatabaseWritesResumesToTheSameResults) {
   if (std::system("strace -V >/dev/null 2>&1") != 0) GTEST_SKIP() << "strace is not installed";
+#ifdef __SANITIZE_ADDRESS__
+  // 81 runs of the program: a test of what the database keeps, which the Release pass runs; under ASan it would add
+  // minutes to CI and check no more of our memory use than the other runs of the program do.
+  GTEST_SKIP() << "run in the Release pass";
+#endif
   const auto dir = test::temp_dir();
   std::ofstream(dir / "e.yaml") << "name: tiny\ngrasps: 1\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
                                    "tasks: {side: {task: side}}\ndesigns: {flat: {}, cut: {set: {cut_depth: 0.01}}}\n"
@@ -398,6 +405,53 @@ TEST(Cli, RunKilledAtEachOfItsFirstDatabaseWritesResumesToTheSameResults) {
     EXPECT_EQ(digest_of(out), expected) << "killed at write " << n;
   }
   EXPECT_GT(killed, 20);  // the kills did land: the run writes more than 20 times
+}
+
+
+// SIGTERM and SIGINT stop a run after its current cell: exit 143 or 130, a line saying so, and a second run resumes
+// to the uninterrupted results.
+TEST(Cli, RunStoppedBySigtermOrSigintSaysSoAndResumes) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "e.yaml") << "name: long\ngrasps: 4\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                                   "tasks: {side: {task: side}}\ndesigns: {a: {}, b: {set: {cut_depth: 0.004}}, "
+                                   "c: {set: {cut_depth: 0.006}}, d: {set: {cut_depth: 0.008}}, "
+                                   "e: {set: {cut_depth: 0.01}}, f: {set: {cut_depth: 0.012}}}\n"
+                                   "studies: [{kind: evaluate}]\n";
+  const std::string exp = (dir / "e.yaml").string();
+  const std::string reference = (dir / "reference").string();
+  ASSERT_EQ(run_gripperlab("run " + exp + " --no-report --threads 1 --out " + reference).status, 0);
+  const std::string expected = run_gripperlab("export " + reference + " --digest").out;
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const auto out = dir / ("stopped-" + std::to_string(sig));
+    const auto err = dir / ("stderr-" + std::to_string(sig));
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(fd, STDERR_FILENO);
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, STDOUT_FILENO);
+      ::execl(GRIPPERLAB_EXE, GRIPPERLAB_EXE, "run", exp.c_str(), "--no-report", "--threads", "1", "--out",
+              out.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Signalled once the run has made its database (its handlers are in place by then) and is in its first cells.
+    for (int i = 0; i < 12000 && !std::filesystem::exists(out / "results.sqlite"); ++i) ::usleep(10000);
+    ::usleep(200000);
+    ::kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "signal " << sig;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    std::ifstream in(err);
+    const std::string said(std::istreambuf_iterator<char>(in), {});
+    EXPECT_NE(said.find(sig == SIGTERM ? "interrupted by SIGTERM after" : "interrupted by SIGINT after"),
+              std::string::npos) << said;
+    const CommandResult resumed = run_gripperlab("run " + exp + " --no-report --out " + out.string());
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    EXPECT_NE(resumed.out.find("already in the database"), std::string::npos);
+    EXPECT_EQ(run_gripperlab("export " + out.string() + " --digest").out, expected);
+  }
 }
 
 }  // namespace
