@@ -1,5 +1,7 @@
 #include "geometry/objects.hpp"
 
+#include <filesystem>
+
 #include <cmath>
 #include <numbers>
 
@@ -72,6 +74,10 @@ ResolvedObject resolve_object(const std::string& name_or_path, const LoadOptions
     GLAB_ASSERT(out.report.manifold);
     return out;
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(name_or_path, ec))
+    throw InputError(name_or_path + ": is a folder; rule: the object is a mesh file (STL, OBJ, PLY, ...) or a "
+                     "built-in name");
   const bool looks_like_path = name_or_path.find('/') != std::string::npos || name_or_path.find('.') != std::string::npos;
   if (!looks_like_path) {
     std::string names;

@@ -74,7 +74,7 @@ if [[ -f $prefix/gripperlab-stamp.txt && $(cat "$prefix/gripperlab-stamp.txt") =
   exit 0
 fi
 
-echo "simbody: building $version in Release into $prefix (about 7 minutes on 2 cores)"
+echo "simbody: building $version in Release into $prefix (about 6 minutes on 2 cores)"
 work=$(mktemp -d /tmp/gripperlab-simbody.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 (cd "$work" && apt-get source -q "simbody=$version" >source.log 2>&1) || { cat "$work/source.log" >&2; exit 1; }

@@ -14,6 +14,7 @@
 #include "../test_support.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/mesh_io.hpp"
+#include "geometry/shapes.hpp"
 
 namespace glab {
 namespace {
@@ -117,6 +118,20 @@ TEST(Cli, AFingerTooSmallToMeshIsRefusedWithTheRule) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("depth = 1e-10 m is out of range; rule: 1 mm <= depth"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("internal invariant"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MessagesStateTheValueTheLimitAndTheFile) {
+  const auto dir = test::temp_dir();
+  save_stl(make_box(Eigen::Vector3d(50e-6, 50e-6, 50e-6)), dir / "speck.stl");
+  const CommandResult speck = run_gripperlab("plan --object " + (dir / "speck.stl").string() + " -n 2");
+  EXPECT_EQ(speck.status, 2);
+  EXPECT_NE(speck.err.find("speck.stl"), std::string::npos) << speck.err;
+  EXPECT_NE(speck.err.find("encloses 1.25e-13 m^3 (0.000125 mm^3); rule: a solid of more than 1e-12 m^3 (0.001 mm^3)"),
+            std::string::npos) << speck.err;
+  std::filesystem::create_directories(dir / "meshes");
+  const CommandResult folder = run_gripperlab("mesh-info " + (dir / "meshes").string());
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_NE(folder.err.find("meshes: is a folder; rule: the object is a mesh file"), std::string::npos) << folder.err;
 }
 
 TEST(Cli, SimulateWithNoTargetsWarnsAsPlanDoes) {
