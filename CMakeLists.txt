@@ -26,6 +26,10 @@ set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRI
 option(GRIPPERLAB_WERROR "Treat compiler warnings as errors" OFF)
 # GRIPPERLAB_BUILD_TESTS: build the GoogleTest suite under tests/ and register it with CTest.
 option(GRIPPERLAB_BUILD_TESTS "Build the unit tests" ON)
+# GRIPPERLAB_FUZZ: also build one libFuzzer program per fuzz target (tests/fuzz), with our code instrumented for
+# libFuzzer's coverage. Clang only; use it with the Sanitize type in a build folder of its own
+# (tests/fuzz/run_fuzzers.sh configures one).
+option(GRIPPERLAB_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 # Every dependency but Simbody is a Debian 12 package (see setup.sh for the list); Simbody is built from Debian's source
 # package by deps/simbody/build.sh and found through GRIPPERLAB_SIMBODY_PREFIX (cmake/Simbody.cmake).
@@ -50,6 +54,13 @@ target_compile_options(gripperlab_warnings INTERFACE -Wall -Wextra -Wpedantic -W
 # Code generation for our own targets, carried with the warnings: no errno from math functions (nothing reads it), so
 # each std::sqrt in the contact loop is one instruction, not a call guarded by a domain check.
 target_compile_options(gripperlab_warnings INTERFACE -fno-math-errno)
+
+if(GRIPPERLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRIPPERLAB_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> geometry (report reads results,
 # never simulates).

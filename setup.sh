@@ -2,8 +2,9 @@
 # GripperLab set-up on Debian 12: installs the Debian packages it needs (a no-op when they are present), builds, and
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
-#   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace for three tests), build, run the whole
-#                           test suite in Release and again under ASan + UBSan (there without the two end-to-end scripts)
+#   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace, clang for the tests), build, run the whole
+#                           test suite in Release and again under ASan + UBSan (there without the two end-to-end scripts),
+#                           then each libFuzzer target for FUZZ_SECONDS (default 30)
 #   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -19,9 +20,9 @@ PACKAGES=(
   libgtest-dev
   dpkg-dev liblapack-dev libblas-dev  # Simbody's source package (apt-get source) and its build dependencies
 )
-# The one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh, the browser of the report test, and strace for
-# the kill-point test (it kills a run at its N-th write).
-TEST_PACKAGES=(slurm-wlm munge chromium strace)
+# The one-machine Slurm cluster of tests/slurm/slurm_cluster_test.sh, the browser of the report test, strace for
+# the kill-point test (it kills a run at its N-th write), and clang with libFuzzer for the fuzz targets.
+TEST_PACKAGES=(slurm-wlm munge chromium strace clang libclang-rt-14-dev)
 JOBS=$(nproc 2>/dev/null || echo 2)
 SIMBODY_PREFIX=${SIMBODY_PREFIX:-/opt/gripperlab/simbody}
 WERROR=OFF
@@ -76,8 +77,9 @@ case "${1:-}" in
     build build-sanitize Sanitize
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
-      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude e2e ;;
+      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude e2e
+    tests/fuzz/run_fuzzers.sh build-fuzz "${FUZZ_SECONDS:-30}" "$SIMBODY_PREFIX" ;;
   *)
-    sed -n '2,11p' "$0"
+    sed -n '2,12p' "$0"
     exit 1 ;;
 esac

@@ -7,7 +7,11 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "geometry/errors.hpp"
 
@@ -22,6 +26,55 @@ double unit_scale_from_name(const std::string& unit, const std::string& field) {
   throw InputError(field + " '" + unit + "' is not a known unit; rule: one of m, cm, mm, um, in");
 }
 
+namespace {
+
+// A PLY file's header, checked against the format before assimp reads it: assimp 5.2 loops for ever on some malformed
+// headers (a property type "i", found by the mesh fuzzer). Lines: ply, format, comment / obj_info, element NAME COUNT,
+// property TYPE NAME, property list TYPE TYPE NAME, end_header.
+void check_ply_header(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.substr(0, 3) != "ply") return;  // not PLY: assimp decides by content
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort",  "int",     "uint",
+                                               "float", "double", "int8",    "uint8",   "int16",   "uint16",
+                                               "int32", "uint32", "float32", "float64"};
+  auto fail = [&](int n, const std::string& why) {
+    throw InputError(path.string() + ":" + std::to_string(n) + ": PLY header: " + why +
+                     "; rule: ply, format, element NAME COUNT, property TYPE NAME or property list TYPE TYPE NAME, "
+                     "end_header");
+  };
+  bool elements = false;
+  for (int n = 2; n <= 10000; ++n) {
+    if (!std::getline(in, line)) fail(n, "no end_header");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+    if (w.empty()) fail(n, "an empty line");
+    if (w[0] == "end_header") {
+      if (!elements) fail(n, "no element");
+      return;
+    }
+    if (w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "format") {
+      if (w.size() != 3 || w[2] != "1.0" ||
+          (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+        fail(n, "format '" + line + "'");
+    } else if (w[0] == "element") {
+      if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos || w[2].size() > 10)
+        fail(n, "element '" + line + "'");
+      elements = true;
+    } else if (w[0] == "property") {
+      const bool list = w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) && kTypes.count(w[3]);
+      if (!elements || !(list || (w.size() == 3 && kTypes.count(w[1])))) fail(n, "property '" + line + "'");
+    } else {
+      fail(n, "'" + line.substr(0, 40) + "'");
+    }
+  }
+  fail(10001, "more than 10000 header lines");
+}
+
+}  // namespace
+
 LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string name = path.string();
   std::error_code ec;
@@ -31,11 +84,12 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
   if (!(options.unit_scale > 0) || !std::isfinite(options.unit_scale))
     throw InputError(name + ": unit scale " + std::to_string(options.unit_scale) + " must be a positive number");
 
+  check_ply_header(path);
   Assimp::Importer importer;
-  // Points and lines are dropped; node transforms are applied so multi-part scenes come out in one frame.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene =
-      importer.ReadFile(name, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  // Node transforms are applied so multi-part scenes come out in one frame. Polygons are triangulated below, not by
+  // assimp's Triangulate step: Debian's assimp 5.2 aborts on an internal assertion there for some malformed faces
+  // (the mesh fuzzer's find), where a user's file must get an error.
+  const aiScene* scene = importer.ReadFile(name, aiProcess_PreTransformVertices);
   if (!scene) {
     std::string why = importer.GetErrorString();
     for (char& c : why)
@@ -58,11 +112,17 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
       }
       mesh.vertices.push_back(q * options.unit_scale);
     }
+    // Points and lines are dropped; a polygon becomes a fan about its first corner (CAD exports' polygons are convex).
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      mesh.faces.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
-                            offset + static_cast<int>(face.mIndices[2])});
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= part->mNumVertices)
+          throw InputError(name + ": face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) +
+                           " of " + std::to_string(part->mNumVertices) + "; rule: faces name vertices of the file");
+      for (unsigned k = 2; k < face.mNumIndices; ++k)
+        mesh.faces.push_back({offset + static_cast<int>(face.mIndices[0]),
+                              offset + static_cast<int>(face.mIndices[k - 1]),
+                              offset + static_cast<int>(face.mIndices[k])});
     }
   }
   if (mesh.faces.empty()) throw InputError(name + ": the file holds no triangles; rule: a surface mesh");

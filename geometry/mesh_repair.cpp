@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <tuple>
 #include <set>
@@ -13,6 +14,7 @@
 #include "geometry/detail/polygon.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/mass_properties.hpp"
+#include "geometry/ray_caster.hpp"
 
 namespace glab {
 namespace {
@@ -327,25 +329,70 @@ void fill_holes(TriangleMesh& mesh, RepairReport& report) {
   for (const auto& loop : loops) cap_loop(mesh, loop, face_of, report);
 }
 
-// Number of crossings of the ray p + t*dir (t > 0) with the faces listed.
-int ray_crossings(const TriangleMesh& mesh, const std::vector<int>& faces, const Eigen::Vector3d& p,
-                  const Eigen::Vector3d& dir) {
-  int hits = 0;
-  for (int fi : faces) {
-    const auto& f = mesh.faces[fi];
-    const Eigen::Vector3d &a = mesh.vertices[f[0]], e1 = mesh.vertices[f[1]] - a, e2 = mesh.vertices[f[2]] - a;
-    const Eigen::Vector3d h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-300) continue;
-    const Eigen::Vector3d s = p - a;
-    const double u = s.dot(h) / det;
-    if (u < 0 || u > 1) continue;
-    const Eigen::Vector3d q = s.cross(e1);
-    const double v = dir.dot(q) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (e2.dot(q) / det > 0) ++hits;
+// Where p lies against the closed surface `rays` casts on: the parity of its crossings along three slanted rays
+// (slanted to miss the axis-aligned faces CAD parts are full of), by majority, so one grazing ray does not decide;
+// `on` when a ray meets the surface within a few `step`s of p (shells touching there).
+enum class Side { outside, inside, on };
+Side side_of(const RayCaster& rays, const Eigen::Vector3d& p, double step) {
+  static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
+                                          Eigen::Vector3d(-0.6123, 0.3541, 0.7071).normalized(),
+                                          Eigen::Vector3d(0.2357, -0.9428, 0.2357).normalized()};
+  int odd = 0;
+  for (const auto& dir : dirs) {
+    int hits = 0;
+    double t = 0;
+    while (auto h = rays.first_hit(p, dir, t)) {
+      if (h->distance < 4 * step) return Side::on;
+      t = h->distance + step;
+      if (++hits > 1000000) break;
+    }
+    odd += hits % 2;
   }
-  return hits;
+  return odd >= 2 ? Side::inside : Side::outside;
+}
+
+// Each shell's nesting depth: how many other shells wholly contain it (all its vertices inside, but those on both
+// surfaces). A shell with some vertices inside another and some outside crosses it: orientation by nesting cannot make the pair one solid, and
+// the pair is counted in `report.overlapping_shell_pairs`.
+std::vector<int> nesting_depths(const TriangleMesh& mesh, const std::vector<std::vector<int>>& shells,
+                                RepairReport& report) {
+  const std::size_t n = shells.size();
+  std::vector<int> depth(n, 0);
+  if (n < 2) return depth;
+  std::vector<Eigen::AlignedBox3d> boxes(n);
+  std::vector<std::vector<int>> verts(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    std::set<int> used;
+    for (int f : shells[s])
+      for (int v : mesh.faces[f]) used.insert(v);
+    verts[s].assign(used.begin(), used.end());
+    for (int v : verts[s]) boxes[s].extend(mesh.vertices[v]);
+  }
+  const double step = 1e-6 * mesh.bounding_box().diagonal().norm();  // past a hit, beyond Embree's float resolution
+  std::vector<std::unique_ptr<TriangleMesh>> parts(n);
+  std::vector<std::unique_ptr<RayCaster>> casters(n);
+  std::set<std::pair<std::size_t, std::size_t>> crossing;
+  for (std::size_t o = 0; o < n; ++o)
+    for (std::size_t s = 0; s < n; ++s) {
+      if (s == o || boxes[s].intersection(boxes[o]).isEmpty()) continue;
+      if (!casters[o]) {
+        parts[o] = std::make_unique<TriangleMesh>();
+        parts[o]->vertices = mesh.vertices;
+        for (int f : shells[o]) parts[o]->faces.push_back(mesh.faces[f]);
+        casters[o] = std::make_unique<RayCaster>(*parts[o]);
+      }
+      std::size_t inside = 0, outside = 0;
+      for (int v : verts[s]) {
+        if (std::binary_search(verts[o].begin(), verts[o].end(), v)) continue;  // shared: on both surfaces
+        const Side side = side_of(*casters[o], mesh.vertices[v], step);
+        inside += side == Side::inside ? 1 : 0;
+        outside += side == Side::outside ? 1 : 0;
+      }
+      if (inside > 0 && outside == 0) ++depth[s];
+      else if (inside > 0) crossing.insert({std::min(s, o), std::max(s, o)});
+    }
+  report.overlapping_shell_pairs = crossing.size();
+  return depth;
 }
 
 // Step 5: consistent orientation within each shell, then (if `outward`) each shell outward, or inward for cavities.
@@ -392,20 +439,13 @@ void orient(TriangleMesh& mesh, RepairReport& report, bool outward) {
   }
   report.shells = shells.size();
   if (!outward) return;
-  // A slanted ray direction avoids grazing the axis-aligned faces CAD parts are full of.
-  const Eigen::Vector3d dir = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();
+  const std::vector<int> depth = nesting_depths(mesh, shells, report);
   for (std::size_t s = 0; s < shells.size(); ++s) {
     TriangleMesh part;
     part.vertices = mesh.vertices;
     for (int f : shells[s]) part.faces.push_back(mesh.faces[f]);
     const double vol = signed_volume(part);
-    int depth = 0;
-    if (shells.size() > 1) {
-      const Eigen::Vector3d probe = mesh.vertices[mesh.faces[shells[s][0]][0]];
-      for (std::size_t o = 0; o < shells.size(); ++o)
-        if (o != s) depth += ray_crossings(mesh, shells[o], probe, dir) % 2;
-    }
-    const bool want_positive = depth % 2 == 0;
+    const bool want_positive = depth[s] % 2 == 0;
     if ((vol < 0) == want_positive && vol != 0) {
       for (int f : shells[s]) std::swap(mesh.faces[f][1], mesh.faces[f][2]);
       ++report.shells_turned_outward;
@@ -466,11 +506,23 @@ TriangleMesh repair_mesh(TriangleMesh mesh, const RepairOptions& options, Repair
                              mm(report.largest_hole_perimeter) + ")");
   act(report.faces_reoriented, "faces reoriented to match their neighbours");
   act(report.shells_turned_outward, "inside-out shells turned outward");
+  if (report.overlapping_shell_pairs)
+    report.warnings.push_back(std::to_string(report.overlapping_shell_pairs) +
+                              " pairs of shells cross each other: the volume is their sum, not their union's, and "
+                              "the part cannot be simulated; merge them into one solid");
 
-  if (report.open_edges_found || report.nonmanifold_edges_found)
-    report.warnings.push_back("mesh is not watertight: " + std::to_string(report.open_edges_found) +
-                              " open edges, " + std::to_string(report.nonmanifold_edges_found) +
-                              " non-manifold edges" + (report.closed ? " (repaired: now closed)" : ""));
+  // What the file had, then what is true now: "not watertight" only for open edges, which a bow-tie (an edge of
+  // four faces, watertight) is not.
+  if (report.open_edges_found)
+    report.warnings.push_back("mesh is not watertight: " + std::to_string(report.open_edges_found) + " open edges" +
+                              (report.nonmanifold_edges_found
+                                   ? ", and " + std::to_string(report.nonmanifold_edges_found) +
+                                         " edges of more than two faces"
+                                   : std::string()) +
+                              (report.closed ? " (repaired: now closed)" : ""));
+  else if (report.nonmanifold_edges_found && report.manifold)
+    report.warnings.push_back(std::to_string(report.nonmanifold_edges_found) +
+                              " edges were shared by more than two faces (repaired: now a 2-manifold)");
   if (!report.closed)
     report.warnings.push_back("mesh is still not closed after repair (" +
                               std::to_string(report.final_edges.boundary_edges) + " open, " +

@@ -7,6 +7,8 @@
 //     around the loop's centroid when the projected loop is not simple;
 //  5. orient faces consistently across shared edges, then turn each connected shell outward (a shell nested inside
 //     an odd number of others is a cavity and is turned inward), so an inside-out file is never simulated inside out.
+//     Nesting is decided per vertex, each by three rays' parities; shells that cross each other (some vertices inside,
+//     some outside) are each turned outward and reported, and such a part is not simulated.
 // What is found and done is reported; a mesh that is still not watertight keeps a warning and `closed == false`.
 #pragma once
 
@@ -38,6 +40,7 @@ struct RepairReport {
   std::size_t faces_reoriented = 0;   // flipped to agree with their neighbours
   std::size_t shells = 0;
   std::size_t shells_turned_outward = 0;  // whole shells that were inside out
+  std::size_t overlapping_shell_pairs = 0;  // shells partly inside each other: no one solid (see orient, step 5)
   EdgeCounts final_edges;
   bool closed = false;    // watertight after repair: volume and inertia exact (see EdgeCounts::watertight)
   bool manifold = false;  // and a 2-manifold (every edge shared by exactly two faces)

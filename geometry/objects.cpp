@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/errors.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/shapes.hpp"
 
 namespace glab {
@@ -89,6 +90,28 @@ ResolvedObject resolve_object(const std::string& name_or_path, const LoadOptions
   out.mesh = std::move(loaded.mesh);
   out.report = std::move(loaded.report);
   return out;
+}
+
+void require_simulatable(const ResolvedObject& obj, const std::string& role) {
+  const std::string who = role + " " + obj.name;
+  if (!obj.report.closed)
+    throw InputError(who + ": the mesh is not closed after repair; rule: simulation needs a closed surface");
+  if (obj.report.overlapping_shell_pairs)
+    throw InputError(who + ": " + std::to_string(obj.report.overlapping_shell_pairs) +
+                     " pairs of its shells cross each other; rule: shells apart or nested (merge them into one "
+                     "solid)");
+  char msg[320];
+  if (const double v = signed_volume(obj.mesh); !(v > kMinPartVolume)) {
+    std::snprintf(msg, sizeof msg, ": the mesh encloses %.3g m^3 (%.3g mm^3); rule: a solid of more than %g m^3 "
+                  "(%g mm^3), its faces facing out", v, v * 1e9, kMinPartVolume, kMinPartVolume * 1e9);
+    throw InputError(who + msg);
+  }
+  const Eigen::Vector3d size = obj.mesh.bounding_box().sizes();
+  if (!(size.maxCoeff() <= kMaxPartSize)) {
+    std::snprintf(msg, sizeof msg, ": the part measures %.4g x %.4g x %.4g m; rule: at most %g m on each side",
+                  size.x(), size.y(), size.z(), kMaxPartSize);
+    throw InputError(who + msg);
+  }
 }
 
 }  // namespace glab

@@ -29,4 +29,15 @@ struct ResolvedObject {
 // A built-in name, or else a mesh file path. Throws InputError for an unknown name or a bad file.
 ResolvedObject resolve_object(const std::string& name_or_path, const LoadOptions& options = {});
 
+// The parts simulated. Least: an enclosed volume of 0.001 mm^3 (a 0.1 mm cube), well above round-off of the signed
+// volume and below any part a parallel-jaw gripper handles. Largest: 0.5 m along each side of the bounding box, where
+// the signed-distance field of contact has grown to a 2.1 mm spacing (from 0.5 mm up to about 118 mm) at its memory
+// bound (signed_distance.hpp), and a part is beyond any gripper of this kind.
+constexpr double kMinPartVolume = 1e-12;  // m^3
+constexpr double kMaxPartSize = 0.5;      // m, each side of the bounding box
+
+// Throws InputError, naming the object, unless it is a closed surface enclosing more than kMinPartVolume, faces
+// facing out, within kMaxPartSize on every axis. `role` says what it is in the message ("object", "neighbour").
+void require_simulatable(const ResolvedObject& obj, const std::string& role = "object");
+
 }  // namespace glab

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "geometry/errors.hpp"
 #include "geometry/mass_properties.hpp"
+#include "geometry/signed_distance.hpp"
 #include "geometry/stable_pose.hpp"
 
 namespace glab {
@@ -62,6 +64,16 @@ Eigen::Isometry3d stable_resting_pose(const TriangleMesh& mesh) {
   return poses.front().X_WO;
 }
 
+namespace {
+
+Eigen::AlignedBox3d world_box(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& X_WB) {
+  Eigen::AlignedBox3d out;
+  for (int c = 0; c < 8; ++c) out.extend(X_WB * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  return out;
+}
+
+}  // namespace
+
 Scene builtin_scene(const std::string& requested, const SceneObject& object) {
   std::string name = requested;
   if (name == "auto") name = object.name == "rotorcap" ? "rotor" : "table";
@@ -83,6 +95,12 @@ Scene builtin_scene(const std::string& requested, const SceneObject& object) {
   } else {
     throw InputError("scene '" + requested + "' is not built in; rule: auto, rotor, belt, table, or a scene YAML file");
   }
+  // A part wider than the paper's stands its copies 5 mm apart, and the table grows to hold them: the scenes' spacings
+  // are the paper's for its parts, and copies of a wider one overlapped.
+  const Eigen::Vector3d size_W = world_box(object.mesh->bounding_box(), scene.target.X_WO).sizes();
+  if (spacing > 0) spacing = std::max(spacing, size_W.x() + 5e-3);
+  scene.table.size.x() = std::max(scene.table.size.x(), 2 * spacing + size_W.x() + 0.05);
+  scene.table.size.y() = std::max(scene.table.size.y(), size_W.y() + 0.05);
   if (spacing > 0)
     for (double dx : {-spacing, spacing}) {
       SceneObject n = scene.target;
@@ -91,6 +109,89 @@ Scene builtin_scene(const std::string& requested, const SceneObject& object) {
       scene.neighbours.push_back(n);
     }
   return scene;
+}
+
+namespace {
+
+// A body of the overlap test: its signed distance (negative inside) at a world point, and its world bounding box.
+struct OverlapBody {
+  std::string name;
+  Eigen::AlignedBox3d box_W;
+  bool movable = false;
+  double band = INFINITY;  // distances are exact up to this depth
+  std::function<double(const Eigen::Vector3d&)> distance_W;
+};
+
+OverlapBody mesh_body(const std::string& name, const SceneObject& o) {
+  OverlapBody b;
+  b.name = name;
+  b.movable = true;
+  const Eigen::AlignedBox3d box_O = o.mesh->bounding_box();
+  b.box_W = world_box(box_O, o.X_WO);
+  const double cell = SignedDistanceField::fitted_cell(box_O.sizes(), 1e-3);
+  const auto field = SignedDistanceField::shared(*o.mesh, cell, SignedDistanceField::contact_band(cell));
+  b.band = field->band();
+  const Eigen::Isometry3d X_OW = o.X_WO.inverse();
+  b.distance_W = [field, X_OW](const Eigen::Vector3d& p_W) { return field->distance(X_OW * p_W); };
+  return b;
+}
+
+OverlapBody box_body(const std::string& name, const FixedBox& f) {
+  OverlapBody b;
+  b.name = name;
+  const Eigen::Vector3d half = f.size / 2;
+  b.box_W = world_box(Eigen::AlignedBox3d(-half, half), f.X_WB);
+  const Eigen::Isometry3d X_BW = f.X_WB.inverse();
+  b.distance_W = [half, X_BW](const Eigen::Vector3d& p_W) {  // the exact signed distance of a box
+    const Eigen::Vector3d q = (X_BW * p_W).cwiseAbs() - half;
+    return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+  };
+  return b;
+}
+
+// Twice the largest depth inside both a and b over a grid on their common box (0 when they do not overlap).
+Interpenetration overlap(const OverlapBody& a, const OverlapBody& b) {
+  Interpenetration out{a.name, b.name, 0, false};
+  const Eigen::AlignedBox3d common = a.box_W.intersection(b.box_W);
+  if (common.isEmpty()) return out;
+  constexpr double kMaxPoints = 4e6;
+  const double step = std::max(0.25e-3, std::cbrt(std::max(common.volume(), 0.0) / kMaxPoints));
+  Eigen::Vector3i n;
+  for (int d = 0; d < 3; ++d) n[d] = static_cast<int>(std::floor(common.sizes()[d] / step)) + 1;
+  double deepest = 0;
+  for (int k = 0; k < n.z(); ++k)
+    for (int j = 0; j < n.y(); ++j)
+      for (int i = 0; i < n.x(); ++i) {
+        const Eigen::Vector3d p = common.min() + step * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
+        const double da = a.distance_W(p);
+        if (da >= -deepest) continue;
+        deepest = std::max(deepest, std::min(-da, -b.distance_W(p)));
+      }
+  const double bound = std::min(a.band, b.band);
+  out.at_least = deepest >= bound;
+  out.depth = 2 * std::min(deepest, bound);
+  return out;
+}
+
+}  // namespace
+
+std::optional<Interpenetration> deepest_interpenetration(const Scene& scene, double tolerance) {
+  std::vector<OverlapBody> bodies;
+  bodies.push_back(mesh_body("target " + scene.target.name, scene.target));
+  for (std::size_t i = 0; i < scene.neighbours.size(); ++i)
+    bodies.push_back(mesh_body("neighbour " + std::to_string(i + 1) + " " + scene.neighbours[i].name,
+                               scene.neighbours[i]));
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+    bodies.push_back(box_body("obstacle " + std::to_string(i + 1), scene.obstacles[i]));
+  bodies.push_back(box_body("table", scene.table));
+  std::optional<Interpenetration> worst;
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+      if (!bodies[i].movable && !bodies[j].movable) continue;
+      const Interpenetration o = overlap(bodies[i], bodies[j]);
+      if (o.depth > tolerance && (!worst || o.depth > worst->depth)) worst = o;
+    }
+  return worst;
 }
 
 }  // namespace glab

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,9 +91,24 @@ Task builtin_task(const std::string& name);  // "all", "top", "side"; throws Inp
 //         the table, centred), two copies of it as neighbours at x = +-0.05 m;
 //  belt   the paper's pump (belt) scene: the object in its most stable resting pose, copies at x = +-0.125 m;
 //  table  the object in its most stable resting pose, alone.
+// A part wider than the spacing less 5 mm gets its copies 5 mm apart, and the table grows to hold the row (5 cm more
+// than it, 5 cm wider than the part): the paper's parts are all well inside.
 // "auto" is rotor for the rotorcap and table otherwise.
 Scene builtin_scene(const std::string& name, const SceneObject& object);
 std::vector<std::string> builtin_scene_names();
+
+// Two bodies of a scene that overlap at their initial poses. `depth` is the thickness of their common volume: twice the
+// radius of the largest ball inside both (a slab of overlap t deep gives t), measured on a grid of at most a few
+// million points and signed-distance fields of at least 1 mm spacing, so good to about 0.5 mm; past 2 x the fields'
+// band (8 mm at 1 mm) it is that bound, and `at_least` is set.
+struct Interpenetration {
+  std::string a, b;  // "target <name>", "neighbour 2 <name>", "obstacle 1", "table"
+  double depth = 0;  // m
+  bool at_least = false;
+};
+// The deepest overlap between a movable body (target, neighbours) and any other body (movable, an obstacle, the table)
+// of `scene` as placed, if one is deeper than `tolerance` (m). Fixed bodies are not tested against each other.
+std::optional<Interpenetration> deepest_interpenetration(const Scene& scene, double tolerance);
 
 // The object as modelled, translated so its lowest point is on z = 0 and its bounding box centred over the origin.
 Eigen::Isometry3d standing_pose(const TriangleMesh& mesh_O);

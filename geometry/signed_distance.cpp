@@ -34,16 +34,41 @@ double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
+namespace {
+
+// Nodes per axis of a grid spanning `box_sizes` with a margin of band + cell on every side.
+Eigen::Vector3d grid_dims(const Eigen::Vector3d& box_sizes, double cell, double band) {
+  const Eigen::Vector3d span = box_sizes + Eigen::Vector3d::Constant(2 * (band + cell));
+  return ((span / cell).array().ceil() + 1).matrix();
+}
+
+}  // namespace
+
+std::size_t SignedDistanceField::grid_nodes(const Eigen::Vector3d& box_sizes, double cell, double band) {
+  const Eigen::Vector3d d = grid_dims(box_sizes, cell, band);
+  const double n = d.prod();
+  return n < 1e18 ? static_cast<std::size_t>(n) : std::size_t{1} << 62;
+}
+
+double SignedDistanceField::fitted_cell(const Eigen::Vector3d& box_sizes, double cell) {
+  GLAB_ASSERT(cell > 0 && box_sizes.allFinite());
+  // Grown in steps of 2^(1/16) (4.4 %): deterministic, and within a step of the least fitting spacing.
+  while (grid_nodes(box_sizes, cell, contact_band(cell)) > kMaxNodes) cell *= 1.0442737824274138;
+  return cell;
+}
+
 SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double cell, double band) {
   GLAB_ASSERT(cell > 0 && band >= cell && !mesh.faces.empty());
+  const Eigen::AlignedBox3d box = mesh.bounding_box();
+  // Callers fit the spacing to the part (fitted_cell); past this, building would take unbounded memory.
+  GLAB_ASSERT(grid_nodes(box.sizes(), cell, band) <= kMaxNodes);
   SignedDistanceField f;
   f.cell_ = cell;
   f.band_ = band;
-  const Eigen::AlignedBox3d box = mesh.bounding_box();
   const double margin = band + cell;
   f.origin_ = box.min() - Eigen::Vector3d::Constant(margin);
-  const Eigen::Vector3d span = box.sizes() + Eigen::Vector3d::Constant(2 * margin);
-  for (int a = 0; a < 3; ++a) f.dims_[a] = static_cast<int>(std::ceil(span[a] / cell)) + 1;
+  const Eigen::Vector3d dims = grid_dims(box.sizes(), cell, band);
+  for (int a = 0; a < 3; ++a) f.dims_[a] = static_cast<int>(dims[a]);
   const std::size_t n = static_cast<std::size_t>(f.dims_.x()) * f.dims_.y() * f.dims_.z();
   std::vector<double> dist(n, band);
   auto node = [&](int i, int j, int k) -> Eigen::Vector3d {  // a value, not an Eigen expression of a temporary
@@ -206,7 +231,12 @@ std::shared_ptr<const SignedDistanceField> SignedDistanceField::shared(const Tri
   for (const auto& c : cache)
     if (same(c)) return c.field;
   cache.push_front({key, cell, band, mesh.vertices, mesh.faces, field});
-  if (cache.size() > kCacheSize) cache.pop_back();
+  std::size_t bytes = 0;
+  for (const auto& c : cache) bytes += c.field->bytes() + c.vertices.size() * sizeof(c.vertices[0]);
+  while (cache.size() > 1 && (cache.size() > kCacheSize || bytes > kCacheBytes)) {
+    bytes -= cache.back().field->bytes() + cache.back().vertices.size() * sizeof(cache.back().vertices[0]);
+    cache.pop_back();
+  }
   return field;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -23,6 +24,19 @@ class SignedDistanceField {
   // across tasks, and building is the dear part of setting a simulation up. Thread-safe; a field is immutable.
   static std::shared_ptr<const SignedDistanceField> shared(const TriangleMesh& mesh, double cell, double band);
   static constexpr std::size_t kCacheSize = 32;
+  static constexpr std::size_t kCacheBytes = std::size_t{512} << 20;  // and at most this much held by the cache
+
+  // A grid holds at most kMaxNodes nodes: building one takes 8 bytes a node for a moment (134 MB), so memory is
+  // bounded whatever the part's size. 256^3: a 118 mm cube at 0.5 mm spacing.
+  static constexpr std::size_t kMaxNodes = std::size_t{1} << 24;
+  // The band a field of spacing `cell` gets for contact: 4 cells, and at least 4 mm (the deepest contact expected).
+  static double contact_band(double cell) { return std::max(4e-3, 4 * cell); }
+  // The least spacing >= `cell` at which the field of a mesh with bounding box sizes `box_sizes` and band
+  // contact_band(spacing) fits in kMaxNodes; `cell` itself for any part up to about 118 mm at 0.5 mm.
+  static double fitted_cell(const Eigen::Vector3d& box_sizes, double cell);
+  // Nodes of the grid build() lays out for a mesh of bounding box sizes `box_sizes`.
+  static std::size_t grid_nodes(const Eigen::Vector3d& box_sizes, double cell, double band);
+  std::size_t bytes() const { return values_.size() * sizeof(values_[0]) + brick_index_.size() * sizeof(brick_index_[0]); }
 
   // Distance at p (mesh frame); outside the grid, +band. With `gradient`, also its gradient where the distance is
   // negative (zero elsewhere: contact needs directions inside only).

@@ -31,12 +31,18 @@ CREATE TABLE IF NOT EXISTS meshes(key TEXT PRIMARY KEY, vertices BLOB NOT NULL, 
 CREATE TABLE IF NOT EXISTS runs(id INTEGER PRIMARY KEY AUTOINCREMENT, info TEXT NOT NULL);
 )sql";
 
+// The database's file, for messages: every error names it.
+std::string file_of(sqlite3* db) {
+  const char* f = sqlite3_db_filename(db, "main");
+  return f && *f ? f : "results database";
+}
+
 // One prepared statement; columns and parameters are 0-based and 1-based as in SQLite.
 class Statement {
  public:
   Statement(sqlite3* db, const std::string& sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-      throw InputError(std::string("results database: ") + sqlite3_errmsg(db) + " in: " + sql);
+      throw InputError(file_of(db) + ": " + sqlite3_errmsg(db) + " in: " + sql);
   }
   ~Statement() { sqlite3_finalize(s_); }
   Statement(const Statement&) = delete;
@@ -66,7 +72,7 @@ class Statement {
     const int rc = sqlite3_step(s_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw InputError(std::string("results database: ") + sqlite3_errmsg(db_));
+    throw InputError(file_of(db_) + ": " + sqlite3_errmsg(db_));
   }
   void run() {
     step();
@@ -79,7 +85,13 @@ class Statement {
   }
   double real(int c) const { return sqlite3_column_double(s_, c); }
   std::int64_t integer(int c) const { return sqlite3_column_int64(s_, c); }
-  nlohmann::json json(int c) const { return nlohmann::json::parse(text(c)); }
+  nlohmann::json json(int c) const {
+    nlohmann::json j = nlohmann::json::parse(text(c), nullptr, false);
+    if (j.is_discarded())
+      throw InputError(file_of(db_) + ": a stored record is not JSON; rule: a results database gripperlab wrote "
+                       "(the file is damaged: delete it, or restore it, and run again)");
+    return j;
+  }
 
  private:
   sqlite3* db_;
@@ -104,7 +116,7 @@ class Transaction {
     if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
       const std::string msg = err ? err : "unknown error";
       sqlite3_free(err);
-      throw InputError(std::string("results database: ") + sql + ": " + msg);
+      throw InputError(file_of(db_) + ": " + sql + ": " + msg);
     }
   }
   sqlite3* db_;

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "geometry/errors.hpp"
@@ -96,15 +97,34 @@ class KeyMaker {
 
   // Every input of a cell's evaluations except the design and study: object content, task, scene, nominal grasp.
   json context(const Cell& c) {
+    // Each object and each of its scenes is loaded and checked once, before anything runs: a part that cannot be
+    // simulated or a scene that cannot be built is an input error of the experiment, not a failed cell later.
+    const std::string where = e_.source.string() + ": object '" + c.object->name + "'";
+    LoadOptions o;
+    o.unit_scale = unit_scale_from_name(c.object->unit, where + " unit");
     auto it = objects_.find(c.object->name);
     if (it == objects_.end()) {
-      LoadOptions o;
-      o.unit_scale = unit_scale_from_name(c.object->unit, e_.source.string() + ": object '" + c.object->name + "' unit");
       const ResolvedObject r = resolve_object(c.object->object, o);
-      it = objects_.emplace(c.object->name, mesh_hash(r.mesh)).first;
+      try {
+        require_simulatable(r);
+      } catch (const InputError& err) {
+        throw InputError(where + ": " + err.what());
+      }
+      SceneObject target;
+      target.name = r.name;
+      target.mesh = std::make_shared<const TriangleMesh>(r.mesh);
+      it = objects_.emplace(c.object->name, Loaded{mesh_hash(r.mesh), target, {}}).first;
+    }
+    if (it->second.scenes_checked.insert(c.task->scene).second) {
+      try {
+        load_scene(c.task->scene, it->second.target, o);
+      } catch (const InputError& err) {
+        throw InputError(e_.source.string() + ": task '" + c.task->name + "' on object '" + c.object->name + "': " +
+                         err.what());
+      }
     }
     json j = {{"version", kSimulationVersion},
-              {"object", it->second},
+              {"object", it->second.hash},
               {"task", content_of(c.task->task, "task")},
               {"scene", scene_content_of(c.task->scene)},
               {"grasp", c.task->grasp},
@@ -121,8 +141,13 @@ class KeyMaker {
   }
 
  private:
+  struct Loaded {
+    std::string hash;
+    SceneObject target;
+    std::set<std::string> scenes_checked;
+  };
   const Experiment& e_;
-  std::map<std::string, std::string> objects_;
+  std::map<std::string, Loaded> objects_;
 };
 
 // Cells and grasps done of the shard's total: a line rewritten in place on a terminal; otherwise one log line per
@@ -146,6 +171,11 @@ class BatchProgress {
   void finish() {
     if (tty_ && drawn_) std::fprintf(stderr, "\n");
   }
+  void warn(const std::string& line) {  // always shown, on its own line
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::fprintf(stderr, "%s%s\n", tty_ && drawn_ ? "\n" : "", line.c_str());
+    drawn_ = false;
+  }
 
  private:
   void draw() {
@@ -167,6 +197,7 @@ struct Evaluated {
   std::string key;
   Indices indices;
   bool valid = true;
+  std::string invalid_reason;  // the rule an invalid design breaks
 };
 
 // One cell's run: its context, its evaluation settings, and the cache.
@@ -258,6 +289,7 @@ class CellRunner {
     } catch (const InputError& err) {
       out.key = store_invalid(d, err.what());
       out.valid = false;
+      out.invalid_reason = err.what();
       advance(es_.grasps);
       return out;
     }
@@ -435,6 +467,8 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
     const std::vector<double> v1 = axis_values(s.first), v2 = p2 ? axis_values(s.second) : std::vector<double>{0};
     json best;
     double best_q = -1;
+    std::size_t invalid = 0;
+    std::string first_invalid;
     for (double a : v1)
       for (double b : v2) {
         FingerDesign d = runner.context().gripper.design;
@@ -446,13 +480,19 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
         }
         const Evaluated x = runner.evaluate(d);
         label["valid"] = x.valid;
+        if (!x.valid && invalid++ == 0) first_invalid = x.invalid_reason;
         if (x.indices.Q > best_q) {
           best_q = x.indices.Q;
           best = label;
         }
         evaluations.push_back({x.key, label});
       }
-    sc.result = {{"points", evaluations.size()}, {"best", best}, {"best_Q", best_q}};
+    sc.result = {{"points", evaluations.size()}, {"best", best}, {"best_Q", best_q}, {"invalid_points", invalid}};
+    // Points past a parameter's valid range are stored, as the landscape's Q = 0, but never silently.
+    if (invalid)
+      progress.warn("warning: " + c.label() + ": " + std::to_string(invalid) + " of " +
+                    std::to_string(evaluations.size()) + " slice points are not valid designs and score Q = 0 (the "
+                    "first: " + first_invalid + ")");
   } else if (s.kind == "sweep") {
     sc.result = runner.sweep(evaluations);
   } else if (s.kind == "optimize") {
@@ -466,7 +506,11 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
 std::string status_of(const StoredCell& c) {
   char buf[160];
   if (c.result.contains("Q")) std::snprintf(buf, sizeof buf, "Q %.4f", c.result["Q"].get<double>());
-  else if (c.result.contains("best_Q")) std::snprintf(buf, sizeof buf, "best Q %.4f", c.result["best_Q"].get<double>());
+  else if (c.result.contains("best_Q"))
+    std::snprintf(buf, sizeof buf, "best Q %.4f%s", c.result["best_Q"].get<double>(),
+                  c.result.value("invalid_points", 0) > 0
+                      ? (", " + std::to_string(c.result.value("invalid_points", 0)) + " points invalid").c_str()
+                      : "");
   else if (c.result.contains("best"))
     std::snprintf(buf, sizeof buf, "best Q %.4f after %zu evaluations", c.result["best"]["Q"].get<double>(),
                   c.result["evaluations"].get<std::size_t>());
@@ -518,6 +562,23 @@ class StopSignals {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
+// A results folder holds one experiment of each name: a second file of the same name would replace the first's
+// record (its list of cells, which its report and export read). An edited file, the same path, replaces its own.
+void require_same_experiment(const ResultsDb& db, const Experiment& e, const std::string& source) {
+  const std::string stored = db.experiment_text(e.name);
+  if (stored.empty() || stored == e.text) return;
+  std::string previous;
+  for (const json& r : db.runs())
+    if (r.value("experiment", "") == e.name && r.contains("source")) previous = r["source"].get<std::string>();
+  if (previous.empty()) return;
+  std::error_code ec;
+  const auto canonical = std::filesystem::weakly_canonical(std::filesystem::absolute(previous), ec);
+  if (!ec && canonical.string() == source) return;
+  throw InputError(db.path().string() + ": holds experiment '" + e.name + "' from " + previous + "; " +
+                   e.source.string() + " is a different experiment of that name; rule: one experiment per name in "
+                   "a results folder (rename it, or give another --out)");
+}
+
 }  // namespace
 
 BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
@@ -535,10 +596,12 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw InputError(o.out.string() + ": cannot create the output folder (" + ec.message() + ")");
   ResultsDb db(results_path(o.out));
+  const std::string source = std::filesystem::weakly_canonical(std::filesystem::absolute(e.source)).string();
+  require_same_experiment(db, e, source);
   db.put_experiment(e.name, e.text, cell_keys);
   const int threads = o.threads >= 0 ? o.threads : e.threads;
   const std::string shard = std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
-  json run = {{"experiment", e.name}, {"source", e.source.string()}, {"shard", shard},
+  json run = {{"experiment", e.name}, {"source", source}, {"shard", shard},
               {"threads", resolve_threads(threads)}, {"simulation", kSimulationVersion},
               {"gripperlab", GRIPPERLAB_VERSION}};
   const std::int64_t run_id = db.begin_run(run);
@@ -604,7 +667,8 @@ std::string describe_batch(const Experiment& e, const BatchOptions& o) {
   std::size_t n = 0, evaluations = 0, grasps = 0, cached = 0;
   for (const Cell& c : cells) {
     if (!in_shard(c, o)) continue;
-    const bool done = db && db->cell(keys.cell_key(c, keys.context(c))).has_value();
+    const json context = keys.context(c);  // loaded and checked, as a run would, with or without a database
+    const bool done = db && db->cell(keys.cell_key(c, context)).has_value();
     std::snprintf(buf, sizeof buf, "%4d  %-60s %6zu evaluations %8zu grasps%s\n", c.ordinal, c.label().c_str(),
                   c.planned_evaluations(), c.planned_grasps(), done ? "  (in the database)" : "");
     out << buf;

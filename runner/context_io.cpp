@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -84,6 +85,23 @@ Task load_task(const std::string& name_or_path) {
   return parse_task_yaml(read_text_file(name_or_path, "task"), name_or_path);
 }
 
+namespace {
+
+// Bodies may touch at the start (an object resting on the table) but not overlap: a simulation that starts with a
+// body inside another pushes them apart with forces no real cell has.
+constexpr double kOverlapTolerance = 0.5e-3;  // m
+
+void require_apart(const Scene& scene, const std::string& source) {
+  if (const auto o = deepest_interpenetration(scene, kOverlapTolerance)) {
+    char rest[160];
+    std::snprintf(rest, sizeof rest, " overlap by %s%.1f mm as placed; rule: bodies start apart (overlapping at most "
+                  "%g mm)", o->at_least ? "at least " : "", o->depth * 1e3, kOverlapTolerance * 1e3);
+    throw InputError(source + ": " + o->a + " and " + o->b + rest);
+  }
+}
+
+}  // namespace
+
 Scene parse_scene_yaml(const std::string& text, const std::string& source, const SceneObject& target,
                        const LoadOptions& mesh_options) {
   const YAML::Node root = load_yaml(text, source, "scene");
@@ -112,6 +130,11 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source, const
       if (n.has("object")) {
         if (n.has("offset")) throw InputError(yaml_at(source, item) + ": a neighbour has either offset or object, not both");
         const ResolvedObject r = resolve_object(n.text("object", ""), mesh_options);
+        try {
+          require_simulatable(r, "neighbour");
+        } catch (const InputError& e) {
+          throw InputError(n.at("object") + ": " + e.what());
+        }
         obj.name = r.name;
         obj.mesh = std::make_shared<const TriangleMesh>(r.mesh);
         obj.X_WO = n.has("pose") ? object_pose(n.get("pose"), source, *obj.mesh) : stable_resting_pose(*obj.mesh);
@@ -149,6 +172,7 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source, const
     scene.friction.object_table = f.number("object_table", scene.friction.object_table, 0, 10, "0 <= mu <= 10");
     scene.friction.object_object = f.number("object_object", scene.friction.object_object, 0, 10, "0 <= mu <= 10");
   }
+  require_apart(scene, source);
   return scene;
 }
 
@@ -163,7 +187,11 @@ std::vector<std::string> scene_mesh_files(const std::string& text, const std::st
 }
 
 Scene load_scene(const std::string& name_or_path, const SceneObject& target, const LoadOptions& mesh_options) {
-  if (!looks_like_path(name_or_path)) return builtin_scene(name_or_path, target);
+  if (!looks_like_path(name_or_path)) {
+    Scene scene = builtin_scene(name_or_path, target);
+    require_apart(scene, "scene " + name_or_path);  // copies of a large part laid out closer than its size
+    return scene;
+  }
   return parse_scene_yaml(read_text_file(name_or_path, "scene"), name_or_path, target, mesh_options);
 }
 

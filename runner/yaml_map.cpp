@@ -1,6 +1,9 @@
 #include "runner/yaml_map.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -41,16 +44,50 @@ void check_keys(const YAML::Node& node, const std::string& source, long& budget)
 
 }  // namespace
 
+namespace {
+
+// Counts the documents of a YAML text, at most two, through yaml-cpp's event parser. Not YAML::LoadAll: on some
+// malformed text (a lone ',', yaml-cpp issue 1040, fixed upstream after the 0.7 in Debian 12) its parser reports the
+// same empty document again and again without reading on, and LoadAll loops for ever; here a document that starts
+// where the one before did is that case, and malformed.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> starts;
+};
+
+std::size_t count_documents(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
+    const auto& s = counter.starts;
+    if (s.size() == 2 && s[1].pos == s[0].pos)
+      throw InputError(source + ":" + std::to_string(s[1].line + 1) + ": malformed YAML (no node can be read at "
+                       "column " + std::to_string(s[1].column + 1) + ")");
+  }
+  return counter.starts.size();
+}
+
+}  // namespace
+
 YAML::Node load_yaml(const std::string& text, const std::string& source, const std::string& what) {
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text);
+    if (count_documents(text, source) > 1)
+      throw InputError(source + ": more than one YAML document; rule: one document per " + what + " file");
+    documents.push_back(YAML::Load(text));
   } catch (const YAML::Exception& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML (" + e.msg + ")");
   }
-  if (documents.size() > 1)
-    throw InputError(source + ": " + std::to_string(documents.size()) + " YAML documents; rule: one document per " +
-                     what + " file");
   const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsDefined() || root.IsNull()) throw InputError(source + ": the " + what + " file is empty");
   long budget = 100000;
@@ -59,6 +96,14 @@ YAML::Node load_yaml(const std::string& text, const std::string& source, const s
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
+  // A regular file of bounded size: "/dev/zero" or a FIFO named as a design would otherwise be read without end.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{16} << 20;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": the " + what + " file is not a regular file; rule: a YAML file");
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxBytes)
+    throw InputError(path + ": the " + what + " file has " + std::to_string(bytes) + " bytes; rule: at most " +
+                     std::to_string(kMaxBytes) + " (16 MiB)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the " + what + " file (no such file or not readable)");
   std::stringstream s;

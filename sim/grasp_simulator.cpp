@@ -656,9 +656,12 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG) const {
     for (const auto& [finger, X_WF, sign] : {std::tuple{sh.right_shape.get(), X_WR, -1.0},
                                              std::tuple{sh.left_shape.get(), X_WL, 1.0}})
       for (const auto& [other, X_Wo] : others) {
-        auto gap_at = [&](double t) {
-          return distance(*finger, Eigen::Translation3d(sign * t * x_G) * X_WF, *other, X_Wo);
-        };
+        // Structured bindings captured through references of their own (clang 14 cannot capture them).
+        const CollisionShape& f = *finger;
+        const CollisionShape& o = *other;
+        const Eigen::Isometry3d &X_WFi = X_WF, &X_Woi = X_Wo;
+        const double side = sign;
+        auto gap_at = [&](double t) { return distance(f, Eigen::Translation3d(side * t * x_G) * X_WFi, o, X_Woi); };
         double t = 0, d = gap_at(0);
         for (int k = 0; k < 64 && t < travel; ++k) {
           if (d >= set.approach_gap + kProbe) {

@@ -36,7 +36,8 @@ void run(const MeshInfoArgs& args) {
     j["closed"] = r.closed;
     j["manifold"] = r.manifold;
     j["volume_cm3"] = mp.volume * 1e6;
-    j["volume_exact"] = r.closed;
+    j["volume_exact"] = r.closed && r.overlapping_shell_pairs == 0;
+    j["overlapping_shell_pairs"] = r.overlapping_shell_pairs;
     j["area_cm2"] = obj.mesh.surface_area() * 1e4;
     j["centroid_m"] = {mp.centroid.x(), mp.centroid.y(), mp.centroid.z()};
     j["open_edges_found"] = r.open_edges_found;
@@ -53,7 +54,10 @@ void run(const MeshInfoArgs& args) {
     std::printf("bounding    %.2f x %.2f x %.2f mm, from (%.2f, %.2f, %.2f) mm\n", size.x() * 1e3, size.y() * 1e3,
                 size.z() * 1e3, box.min().x() * 1e3, box.min().y() * 1e3, box.min().z() * 1e3);
     std::printf("closed      %s\n", !r.closed ? "no" : r.manifold ? "yes" : "yes (watertight, not a 2-manifold)");
-    std::printf("volume      %.3f cm^3%s\n", mp.volume * 1e6, r.closed ? "" : " (approximate: the mesh is open)");
+    std::printf("volume      %.3f cm^3%s\n", mp.volume * 1e6,
+                !r.closed                    ? " (approximate: the mesh is open)"
+                : r.overlapping_shell_pairs ? " (the shells' sum, not the solid's: they cross)"
+                                            : "");
     std::printf("centroid    (%.3f, %.3f, %.3f) mm\n", mp.centroid.x() * 1e3, mp.centroid.y() * 1e3,
                 mp.centroid.z() * 1e3);
     std::printf("found       %zu open edges, %zu non-manifold edges\n", r.open_edges_found, r.nonmanifold_edges_found);

@@ -59,23 +59,12 @@ void add_context_options(CLI::App& cmd, ContextArgs& args) {
       ->check(CLI::NonNegativeNumber);
 }
 
-// The least enclosed volume of an object that is planned on: 0.001 mm^3 (a 0.1 mm cube), well above round-off of the
-// signed volume and below any part a parallel-jaw gripper handles.
-constexpr double kMinObjectVolume = 1e-12;  // m^3
-
 LoadedContext load_context(const ContextArgs& args) {
   LoadOptions mesh_options;
   mesh_options.unit_scale = unit_scale_from_name(args.unit, "--unit");
   const ResolvedObject obj = resolve_object(args.object, mesh_options);
   print_mesh_warnings(obj.name, obj.report);
-  if (!obj.report.closed)
-    throw InputError(obj.name + ": the mesh is not closed after repair; rule: planning needs a closed surface");
-  if (const double v = signed_volume(obj.mesh); !(v > kMinObjectVolume)) {
-    char msg[256];
-    std::snprintf(msg, sizeof msg, ": the mesh encloses %.3g m^3 (%.3g mm^3); rule: a solid of more than %g m^3 "
-                  "(%g mm^3), its faces facing out", v, v * 1e9, kMinObjectVolume, kMinObjectVolume * 1e9);
-    throw InputError(obj.name + msg);
-  }
+  require_simulatable(obj);
   SceneObject target;
   target.name = obj.name;
   target.mesh = std::make_shared<const TriangleMesh>(obj.mesh);

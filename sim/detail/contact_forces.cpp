@@ -95,7 +95,9 @@ ContactGeometry ContactGeometry::make(const TriangleMesh& mesh, double spacing, 
   g.bound_centre = box.center();
   g.bound_radius = box.diagonal().norm() / 2;
   if (with_field) {
-    g.field = SignedDistanceField::shared(mesh, cell, std::max(4e-3, 4 * cell));
+    // A part past about 118 mm gets a coarser field, so that memory stays bounded (signed_distance.hpp).
+    const double fitted = SignedDistanceField::fitted_cell(box.sizes(), cell);
+    g.field = SignedDistanceField::shared(mesh, fitted, SignedDistanceField::contact_band(fitted));
   }
   return g;
 }

@@ -95,6 +95,27 @@ TEST(MeshIo, ZeroAreaFacesAreDroppedAndReported) {
   EXPECT_NEAR(signed_volume(m.mesh), 1.0, 1e-12);
 }
 
+// A PLY header outside the format is refused before assimp reads it: assimp 5.2 looped for ever on this one, the mesh
+// fuzzer's find (a property type "i"), and the same check refuses the other ways a header can break.
+TEST(MeshIo, AMalformedPlyHeaderIsRefusedWithItsLine) {
+  const auto dir = test::temp_dir();
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\n";
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {head + "property list uchar i -1.5\n" + body, ":8: PLY header: property 'property list uchar i -1.5'"},
+      {head + "property list uchar int vertex_indices\n", ":9: PLY header: no end_header"},
+      {"ply\nformat ascii 2\n" + body, ":2: PLY header: format 'format ascii 2'"},
+      {"ply\nformat ascii 1.0\nelement vertex -3\n" + body, ":3: PLY header: element 'element vertex -3'"},
+      {"ply\nformat ascii 1.0\nvertices 3\n" + body, ":3: PLY header: 'vertices 3'"},
+  };
+  for (const auto& [text, expected] : cases) {
+    write_text(dir / "bad.ply", text);
+    EXPECT_NE(error_of([&] { load_mesh_file(dir / "bad.ply"); }).find("bad.ply" + expected), std::string::npos)
+        << error_of([&] { load_mesh_file(dir / "bad.ply"); });
+  }
+}
+
 TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
   const auto dir = test::temp_dir();
   write_text(dir / "empty.stl", "");

@@ -110,8 +110,43 @@ TEST(MeshRepair, PartsTouchingAlongAnEdgeAreWatertightButNotManifold) {
   EXPECT_TRUE(r.closed);
   EXPECT_FALSE(r.manifold);
   EXPECT_NEAR(signed_volume(m), 2.0, 1e-12);
-  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_EQ(r.overlapping_shell_pairs, 0u);  // touching is not crossing
+  ASSERT_EQ(r.warnings.size(), 1u);          // not also "not watertight": it is
   EXPECT_NE(r.warnings.back().find("not a 2-manifold"), std::string::npos);
+}
+
+// Two closed unit cubes overlapping by half (as one STL): each shell has vertices inside the other, so neither is a
+// cavity. Before, the one whose first vertex lay in the other was turned inward: volume 0, centroid at 1e17.
+TEST(MeshRepair, CrossingShellsAreEachOutwardAndReported) {
+  for (const bool flipped : {false, true}) {
+    TriangleMesh two = make_box({1, 1, 1});
+    Eigen::Affine3d X = Eigen::Affine3d::Identity();
+    X.translation() << 0.5, 0.25, 0.125;
+    TriangleMesh second = transformed(make_box({1, 1, 1}), X);
+    if (flipped) second.flip_orientation();
+    two.append(second);
+    RepairReport r;
+    const TriangleMesh m = repair_mesh(two, {}, r);
+    EXPECT_EQ(r.shells, 2u);
+    EXPECT_EQ(r.overlapping_shell_pairs, 1u);
+    EXPECT_NEAR(signed_volume(m), 2.0, 1e-12);  // each outward: the sum, which the warning says is not the union
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings.back().find("1 pairs of shells cross each other"), std::string::npos);
+  }
+}
+
+// A cube in a cube in a cube: depths 0, 1, 2, whatever the file's windings: 27 - 8 + 1.
+TEST(MeshRepair, NestedShellsAlternateSolidAndCavity) {
+  TriangleMesh m = make_box({3, 3, 3});
+  TriangleMesh mid = make_box({2, 2, 2});
+  mid.flip_orientation();
+  m.append(mid);
+  m.append(make_box({1, 1, 1}));
+  RepairReport r;
+  const TriangleMesh out = repair_mesh(m, {}, r);
+  EXPECT_EQ(r.shells, 3u);
+  EXPECT_EQ(r.overlapping_shell_pairs, 0u);
+  EXPECT_NEAR(signed_volume(out), 27.0 - 8.0 + 1.0, 1e-12);
 }
 
 TEST(MeshRepair, TJunctionCrackIsSplitClosed) {

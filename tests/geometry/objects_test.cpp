@@ -8,6 +8,7 @@
 #include "../test_support.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/mass_properties.hpp"
+#include "geometry/shapes.hpp"
 
 namespace glab {
 namespace {
@@ -66,6 +67,24 @@ TEST(Objects, UnknownNameIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("'rotorcup'"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("rotorcap"), std::string::npos);
   }
+}
+
+
+TEST(Objects, APartIsSimulatedWhenClosedSolidAndAtMostHalfAMetre) {
+  ResolvedObject part = resolve_object("box");
+  EXPECT_EQ(test::error_of([&] { require_simulatable(part); }), "");
+  part.mesh = make_box(Eigen::Vector3d(0.5, 0.5, 0.04));  // the largest: 0.5 m on a side
+  EXPECT_EQ(test::error_of([&] { require_simulatable(part); }), "");
+  part.name = "plate.stl";
+  part.mesh = make_box(Eigen::Vector3d(0.501, 0.2, 0.04));
+  EXPECT_EQ(test::error_of([&] { require_simulatable(part); }),
+            "object plate.stl: the part measures 0.501 x 0.2 x 0.04 m; rule: at most 0.5 m on each side");
+  part.mesh = make_box(Eigen::Vector3d(50e-6, 50e-6, 50e-6));
+  EXPECT_NE(test::error_of([&] { require_simulatable(part, "neighbour"); })
+                .find("neighbour plate.stl: the mesh encloses 1.25e-13 m^3"), std::string::npos);
+  part.mesh = make_box(Eigen::Vector3d(0.01, 0.01, 0.01));
+  part.report.closed = false;
+  EXPECT_NE(test::error_of([&] { require_simulatable(part); }).find("not closed after repair"), std::string::npos);
 }
 
 }  // namespace

@@ -97,5 +97,56 @@ TEST(Gripper, CollisionPairIsTheFingerSurfaceMeshedCoarsely) {
   }
 }
 
+
+// Two 40 mm boxes side by side (the built-in box is 40 x 30 x 60 mm, on the table), one moved by `x` along x.
+Scene two_boxes(double x) {
+  Scene s = builtin_scene("table", object("box"));
+  SceneObject n = s.target;
+  n.X_WO.pretranslate(Eigen::Vector3d(x, 0, 0));
+  s.neighbours.push_back(n);
+  return s;
+}
+
+TEST(Scene, BuiltinScenesStartApart) {
+  for (const auto& o : builtin_object_names())
+    for (const auto& name : builtin_scene_names())
+      EXPECT_FALSE(deepest_interpenetration(builtin_scene(name, object(o)), 0.5e-3).has_value()) << o << " " << name;
+}
+
+TEST(Scene, InterpenetrationIsTheThicknessOfTheCommonVolume) {
+  EXPECT_FALSE(deepest_interpenetration(two_boxes(0.040), 0.5e-3).has_value());  // touching faces
+  EXPECT_FALSE(deepest_interpenetration(two_boxes(0.0398), 0.5e-3).has_value());  // 0.2 mm: within tolerance
+  for (const double overlap : {1e-3, 2e-3, 4e-3}) {
+    const auto o = deepest_interpenetration(two_boxes(0.040 - overlap), 0.5e-3);
+    ASSERT_TRUE(o.has_value()) << overlap;
+    EXPECT_EQ(o->a, "target box");
+    EXPECT_EQ(o->b, "neighbour 1 box");
+    EXPECT_NEAR(o->depth, overlap, 0.5e-3);  // a slab `overlap` thick
+    EXPECT_FALSE(o->at_least);
+  }
+  const auto coincident = deepest_interpenetration(two_boxes(0), 0.5e-3);
+  ASSERT_TRUE(coincident.has_value());
+  EXPECT_TRUE(coincident->at_least);  // 30 mm deep, past the fields' band
+  EXPECT_GE(coincident->depth, 8e-3);
+}
+
+TEST(Scene, ATargetInTheTableOrAnObstacleInTheTargetIsFound) {
+  Scene s = builtin_scene("table", object("box"));
+  s.target.X_WO.pretranslate(Eigen::Vector3d(0, 0, -1.5e-3));
+  auto o = deepest_interpenetration(s, 0.5e-3);
+  ASSERT_TRUE(o.has_value());
+  EXPECT_EQ(o->b, "table");
+  EXPECT_NEAR(o->depth, 1.5e-3, 0.5e-3);
+  s = builtin_scene("table", object("box"));
+  FixedBox inside;
+  inside.size = Eigen::Vector3d::Constant(0.006);
+  inside.X_WB.translation() = s.target.X_WO * s.target.mesh->bounding_box().center();
+  s.obstacles.push_back(inside);
+  o = deepest_interpenetration(s, 0.5e-3);
+  ASSERT_TRUE(o.has_value());
+  EXPECT_EQ(o->b, "obstacle 1");
+  EXPECT_NEAR(o->depth, 6e-3, 0.5e-3);  // the obstacle's own thickness: it lies wholly inside
+}
+
 }  // namespace
 }  // namespace glab

@@ -169,5 +169,32 @@ TEST(SignedDistance, SharedFieldsAreBuiltOncePerMeshAndSpacing) {
     EXPECT_EQ(a->distance(p), built.distance(p));
 }
 
+
+// Memory is bounded by design: past about 118 mm the spacing grows so the grid stays within kMaxNodes, and the field
+// of the largest supported part (a 0.5 m cube) is still a signed distance: exact on its flat faces, -band inside.
+TEST(SignedDistance, TheSpacingGrowsWithThePartSoTheGridStaysBounded) {
+  EXPECT_EQ(SignedDistanceField::fitted_cell(Eigen::Vector3d(0.045, 0.045, 0.115), 0.5e-3), 0.5e-3);  // the rotorcap
+  EXPECT_EQ(SignedDistanceField::fitted_cell(Eigen::Vector3d(0.1, 0.1, 0.1), 0.5e-3), 0.5e-3);
+  for (const double size : {0.2, 0.5, 1.0, 50.0}) {
+    const Eigen::Vector3d box = Eigen::Vector3d::Constant(size);
+    const double cell = SignedDistanceField::fitted_cell(box, 0.5e-3);
+    EXPECT_LE(SignedDistanceField::grid_nodes(box, cell, SignedDistanceField::contact_band(cell)),
+              SignedDistanceField::kMaxNodes) << size;
+    // The least such spacing, to within its 2^(1/16) step: a step finer does not fit.
+    const double finer = cell / 1.0442737824274138;
+    EXPECT_GT(SignedDistanceField::grid_nodes(box, finer, SignedDistanceField::contact_band(finer)),
+              SignedDistanceField::kMaxNodes) << size;
+  }
+  const TriangleMesh cube = make_box(Eigen::Vector3d::Constant(0.5));  // centred on the origin
+  const double cell = SignedDistanceField::fitted_cell(Eigen::Vector3d::Constant(0.5), 0.5e-3);
+  EXPECT_NEAR(cell, 2.1e-3, 0.1e-3);
+  const double band = SignedDistanceField::contact_band(cell);
+  const SignedDistanceField f = SignedDistanceField::build(cube, cell, band);
+  EXPECT_LT(f.bytes(), std::size_t{64} << 20);  // stored near the surface only
+  EXPECT_NEAR(f.distance(Eigen::Vector3d(0.25 - 1e-3, 0.013, -0.071)), -1e-3, 1e-6);
+  EXPECT_NEAR(f.distance(Eigen::Vector3d(0.013, 0.25 + 2e-3, 0.1)), 2e-3, 1e-6);
+  EXPECT_NEAR(f.distance(Eigen::Vector3d::Zero()), -band, 1e-6);
+}
+
 }  // namespace
 }  // namespace glab

@@ -233,23 +233,63 @@ TEST(Batch, StoredGraspsRecomputeTheStoredIndices) {
   EXPECT_EQ(checked, 2u);
 }
 
-TEST(Batch, AFailingCellIsReportedAndTheOthersStillRun) {
+// An object or scene a cell would fail on is an input error of the experiment, found before anything runs: one line
+// naming the files, and no results folder made. Before, each surfaced as failed cells, exit 1, one line per cell.
+TEST(Batch, ObjectsAndScenesAreCheckedBeforeAnythingRuns) {
   const auto dir = test::temp_dir();
   {
-    std::ofstream stl(dir / "open.stl");  // one triangle: not a closed surface
+    std::ofstream stl(dir / "open.stl");  // one triangle: no solid
     stl << "solid open\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n"
            "endfacet\nendsolid open\n";
   }
+  std::ofstream(dir / "crowded.yaml") << "neighbours:\n  - {offset: [0.01, 0, 0]}\n";
   std::string text = kSmall;
   text = text.substr(0, text.find("  - {kind: slice"));
-  text.replace(text.find("  cyl: {object: cylinder}"), 25, "  cyl: {object: cylinder}\n  sheet: {object: open.stl}");
+  std::string open = text;
+  open.replace(open.find("  cyl: {object: cylinder}"), 25, "  cyl: {object: cylinder}\n  sheet: {object: open.stl}");
+  std::string message = test::error_of([&] { run(write_experiment(dir, open), dir / "out"); });
+  EXPECT_NE(message.find("small.yaml: object 'sheet': object " + (dir / "open.stl").string() +
+                         ": the mesh encloses 0 m^3"), std::string::npos) << message;  // capped: a sheet
+  std::string crowded = text;
+  crowded.replace(crowded.find("  side: {task: side}"), 20, "  side: {task: side, scene: crowded.yaml}");
+  message = test::error_of([&] { run(write_experiment(dir, crowded), dir / "out"); });
+  EXPECT_NE(message.find("small.yaml: task 'side' on object 'cyl': " + (dir / "crowded.yaml").string() +
+                         ": target cylinder and neighbour 1 cylinder (neighbour) overlap by"), std::string::npos)
+      << message;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+// A slice past a parameter's valid range stores those points as invalid (Q = 0), and counts them in the cell.
+TEST(Batch, SlicePointsPastTheValidRangeAreCounted) {
+  const auto dir = test::temp_dir();
+  std::string text = kSmall;
+  text = text.substr(0, text.find("  - {kind: evaluate}")) +
+         "  - {kind: slice, designs: [cut], param: cut_depth, from: -0.01, to: 0.01, steps: 3}\n";
   const BatchSummary s = run(write_experiment(dir, text), dir / "out");
-  EXPECT_EQ(s.cells, 4u);
-  EXPECT_EQ(s.cells_done, 2u);
-  EXPECT_EQ(s.cells_failed, 2u);
-  ASSERT_FALSE(s.failures.empty());
-  EXPECT_NE(s.failures[0].find("evaluate/sheet/side/flat: "), std::string::npos) << s.failures[0];
-  EXPECT_NE(s.failures[0].find("open.stl"), std::string::npos) << s.failures[0];
+  ASSERT_EQ(s.cells_done, 1u);
+  const ResultsDb db(results_path(dir / "out"), true);
+  const auto cell = db.cell(db.experiment_cells("small").at(0));
+  ASSERT_TRUE(cell.has_value());
+  EXPECT_EQ(cell->result["points"].get<int>(), 3);
+  EXPECT_EQ(cell->result["invalid_points"].get<int>(), 1);  // cut_depth = -0.01; 0 and 0.01 are valid
+}
+
+// Two files of one experiment name in one folder: the second would replace the first's record. An edited file, the
+// same path, is the same experiment.
+TEST(Batch, ADifferentExperimentOfTheSameNameInOneFolderIsRefused) {
+  const auto dir = test::temp_dir();
+  std::string text = kSmall;
+  text = text.substr(0, text.find("  - {kind: slice"));
+  ASSERT_EQ(run(write_experiment(dir, text), dir / "out").cells_done, 2u);
+  std::filesystem::create_directories(dir / "other");
+  std::string other = text;
+  other.replace(other.find("grasps: 3"), 9, "grasps: 2");
+  std::ofstream(dir / "other" / "small.yaml") << other;
+  const std::string message = test::error_of([&] { run(load_experiment(dir / "other" / "small.yaml"), dir / "out"); });
+  EXPECT_NE(message.find("holds experiment 'small' from " + (dir / "small.yaml").string() + "; " +
+                         (dir / "other" / "small.yaml").string() + " is a different experiment of that name"),
+            std::string::npos) << message;
+  EXPECT_EQ(run(write_experiment(dir, other), dir / "out").cells_done, 2u);  // the first file, edited
 }
 
 }  // namespace

@@ -12,37 +12,13 @@
 #include <nlohmann/json.hpp>
 
 #include "../test_support.hpp"
+#include "gripperlab_process.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/mesh_io.hpp"
 #include "geometry/shapes.hpp"
 
 namespace glab {
 namespace {
-
-struct CommandResult {
-  int status = -1;
-  std::string out, err;
-};
-
-CommandResult run_gripperlab(const std::string& args) {
-  static int calls = 0;  // each run writes its output beside, not into, the test's own directory
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("gripperlab-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(++calls));
-  std::filesystem::create_directories(dir);
-  const std::string cmd = std::string(GRIPPERLAB_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
-  CommandResult r;
-  const int raw = std::system(cmd.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  std::filesystem::remove_all(dir);
-  return r;
-}
 
 TEST(Cli, FingerJsonHasTheDocumentedFields) {
   const CommandResult r = run_gripperlab("finger --json");
@@ -370,7 +346,7 @@ TEST(Cli, YamlKeysThatAreNotPlainOrRepeatedAreOneLineAndExit2) {
   std::ofstream(dir / "twice.yaml") << "length: 0.1\nlength: 0.12\n";
   expect_refused("finger --design " + (dir / "twice.yaml").string(), "twice.yaml:2: duplicate key 'length'");
   std::ofstream(dir / "two-docs.yaml") << "length: 0.1\n---\nlength: 0.12\n";
-  expect_refused("finger --design " + (dir / "two-docs.yaml").string(), "two-docs.yaml: 2 YAML documents");
+  expect_refused("finger --design " + (dir / "two-docs.yaml").string(), "two-docs.yaml: more than one YAML document");
   std::ofstream(dir / "designs.yaml") << "name: tiny\nobjects: {cyl: {object: cylinder}}\ntasks: {side: {}}\n"
                                          "designs:\n  flat: {}\n  flat: {set: {length: 0.12}}\n"
                                          "studies: [{kind: evaluate}]\n";
@@ -380,46 +356,6 @@ TEST(Cli, YamlKeysThatAreNotPlainOrRepeatedAreOneLineAndExit2) {
                                           "tasks: {odd: {task: t.yaml}}\ndesigns: {flat: {}}\n"
                                           "studies: [{kind: evaluate}]\n";
   expect_refused("run " + (dir / "task-ref.yaml").string() + " --dry-run", "t.yaml:2: a key is a map");
-}
-
-
-// Kill points while the results database is made: strace kills a run at its N-th pwrite64 (SQLite's writes) for every
-// N up to 40, which covers the database's creation and first cells; the next run must finish, and the database must
-// then export the uninterrupted run's digest. Skipped without strace.
-TEST(Cli, RunKilledAtEachOfItsFirstDatabaseWritesResumesToTheSameResults) {
-  if (std::system("strace -V >/dev/null 2>&1") != 0) GTEST_SKIP() << "strace is not installed";
-#ifdef __SANITIZE_ADDRESS__
-  // 81 runs of the program: a test of what the database keeps, which the Release pass runs; under ASan it would add
-  // minutes to CI and check no more of our memory use than the other runs of the program do.
-  GTEST_SKIP() << "run in the Release pass";
-#endif
-  const auto dir = test::temp_dir();
-  std::ofstream(dir / "e.yaml") << "name: tiny\ngrasps: 1\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
-                                   "tasks: {side: {task: side}}\ndesigns: {flat: {}, cut: {set: {cut_depth: 0.01}}}\n"
-                                   "studies: [{kind: evaluate}]\n";
-  const std::string exp = (dir / "e.yaml").string();
-  const auto digest_of = [](const std::string& out) {
-    const CommandResult d = run_gripperlab("export " + out + " --digest");
-    EXPECT_EQ(d.status, 0) << d.err;
-    return d.out;
-  };
-  const std::string reference = (dir / "reference").string();
-  ASSERT_EQ(run_gripperlab("run " + exp + " --no-report --out " + reference).status, 0);
-  const std::string expected = digest_of(reference);
-  ASSERT_FALSE(expected.empty());
-  int killed = 0;
-  for (int n = 1; n <= 40; ++n) {
-    const std::string out = (dir / ("killed-" + std::to_string(n))).string();
-    const std::string strace = "strace -f -o /dev/null -e trace=pwrite64 -e inject=pwrite64:signal=KILL:when=" +
-                               std::to_string(n) + " " + std::string(GRIPPERLAB_EXE);
-    const std::string cmd = strace + " run " + exp + " --no-report --out " + out + " >/dev/null 2>&1";
-    const int raw = std::system(cmd.c_str());
-    if (!(WIFEXITED(raw) && WEXITSTATUS(raw) == 0)) ++killed;
-    const CommandResult resumed = run_gripperlab("run " + exp + " --no-report --out " + out);
-    ASSERT_EQ(resumed.status, 0) << "killed at write " << n << ": " << resumed.err;
-    EXPECT_EQ(digest_of(out), expected) << "killed at write " << n;
-  }
-  EXPECT_GT(killed, 20);  // the kills did land: the run writes more than 20 times
 }
 
 
@@ -466,6 +402,96 @@ TEST(Cli, RunStoppedBySigtermOrSigintSaysSoAndResumes) {
     ASSERT_EQ(resumed.status, 0) << resumed.err;
     EXPECT_NE(resumed.out.find("already in the database"), std::string::npos);
     EXPECT_EQ(run_gripperlab("export " + out.string() + " --digest").out, expected);
+  }
+}
+
+// The largest part simulated is 0.5 m on a side, in bounded memory: a 0.5 x 0.5 x 0.03 m plate standing on its edge,
+// grasped from the top across its thickness, within a 1 GB address space (0.34 GB at this stop; its contact field at
+// 0.5 mm spacing would have needed 0.67 GB for one array, and 0.7 GB suffice now); a larger part is refused with its
+// size and the rule.
+TEST(Cli, TheLargestPartRunsInBoundedMemoryAndALargerOneIsRefused) {
+  const auto dir = test::temp_dir();
+  const TriangleMesh plate = make_box(Eigen::Vector3d(0.5, 0.5, 0.03));
+  save_stl(plate, dir / "plate.stl");
+  std::ofstream(dir / "upright.yaml") << "target: {pose: {position: [0, 0, 0.25], rpy: [90, 0, 0]}}\n";
+  save_stl(make_box(Eigen::Vector3d(0.52, 0.1, 0.1)), dir / "beam.stl");
+  const CommandResult beam = run_gripperlab("simulate --object " + (dir / "beam.stl").string() + " -n 2");
+  EXPECT_EQ(beam.status, 2);
+  EXPECT_NE(beam.err.find("beam.stl: the part measures 0.52 x 0.1 x 0.1 m; rule: at most 0.5 m on each side"),
+            std::string::npos) << beam.err;
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "an address-space limit does not apply under ASan, which reserves terabytes";
+#endif
+  const std::string cmd = "ulimit -v 1000000; " + std::string(GRIPPERLAB_EXE) + " simulate --object " +
+                          (dir / "plate.stl").string() + " --scene " + (dir / "upright.yaml").string() +
+                          " --task top -n 10 --threads 1 >" + (dir / "out").string() + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(dir / "out");
+  const std::string out(std::istreambuf_iterator<char>(in), {});
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << out;
+  EXPECT_NE(out.find("success"), std::string::npos) << out;
+}
+
+TEST(Cli, BodiesPlacedInsideEachOtherAreRefusedNamingThemAndTheDepth) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "coincident.yaml") << "neighbours:\n  - {offset: [0, 0, 0]}\n";
+  std::ofstream(dir / "sunk.yaml") << "target: {pose: {position: [0, 0, -0.002]}}\n";
+  const CommandResult same = run_gripperlab("plan --object box --scene " + (dir / "coincident.yaml").string());
+  EXPECT_EQ(same.status, 2);
+  EXPECT_NE(same.err.find("coincident.yaml: target box and neighbour 1 box (neighbour) overlap by at least 8.0 mm"),
+            std::string::npos) << same.err;
+  const CommandResult sunk = run_gripperlab("simulate --object box --scene " + (dir / "sunk.yaml").string());
+  EXPECT_EQ(sunk.status, 2);
+  const std::string said = "sunk.yaml: target box and table overlap by ";
+  const std::size_t at = sunk.err.find(said);
+  ASSERT_NE(at, std::string::npos) << sunk.err;
+  EXPECT_NEAR(std::stod(sunk.err.substr(at + said.size())), 2.0, 0.5) << sunk.err;  // mm: 2 mm below the top
+  EXPECT_NE(sunk.err.find("rule: bodies start apart (overlapping at most 0.5 mm)"), std::string::npos) << sunk.err;
+}
+
+// Two closed cubes overlapping in one file: before, one was turned inside out (volume -0.000, centroid 1.9e17 mm,
+// planned on). Now each is outward, the volume says it is their sum, and the part is not simulated.
+TEST(Cli, CrossingShellsAreReportedAndNotSimulated) {
+  const auto dir = test::temp_dir();
+  TriangleMesh two = make_box(Eigen::Vector3d::Constant(0.04));
+  Eigen::Affine3d X = Eigen::Affine3d::Identity();
+  X.translation() << 0.02, 0.01, 0.005;
+  two.append(transformed(make_box(Eigen::Vector3d::Constant(0.04)), X));
+  save_stl(two, dir / "two.stl");
+  const CommandResult info = run_gripperlab("mesh-info " + (dir / "two.stl").string());
+  EXPECT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("volume      128.000 cm^3 (the shells' sum, not the solid's: they cross)"),
+            std::string::npos) << info.out;
+  EXPECT_NE(info.err.find("1 pairs of shells cross each other"), std::string::npos) << info.err;
+  const CommandResult plan = run_gripperlab("plan --object " + (dir / "two.stl").string());
+  EXPECT_EQ(plan.status, 2);
+  EXPECT_NE(plan.err.find("two.stl: 1 pairs of its shells cross each other; rule: shells apart or nested"),
+            std::string::npos) << plan.err;
+}
+
+// A damaged results database: every command names the file, exit 2; before, `run` ended in terminate (exit 134) on
+// a stored record that no longer parsed, and the others said "results database" without a file.
+TEST(Cli, ADamagedDatabaseIsNamedAndNeverAborts) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "e.yaml") << "name: tiny\ngrasps: 2\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                                   "tasks: {side: {task: side}}\ndesigns: {flat: {}}\nstudies: [{kind: evaluate}]\n";
+  const auto out = dir / "out";
+  ASSERT_EQ(run_gripperlab("run " + (dir / "e.yaml").string() + " --no-report --out " + out.string()).status, 0);
+  const auto db = out / "results.sqlite";
+  std::string bytes;
+  {
+    std::ifstream in(db, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(bytes.size(), 8192u);
+  for (std::size_t i = 4196; i < bytes.size(); i += 101) bytes[i] = static_cast<char>(bytes[i] ^ 0x5a);  // past page 1
+  std::ofstream(db, std::ios::binary | std::ios::trunc) << bytes;
+  for (const std::string& args : {"run " + (dir / "e.yaml").string() + " --no-report --out " + out.string(),
+                                  "export " + out.string() + " --digest", "report " + out.string()}) {
+    const CommandResult r = run_gripperlab(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(db.string() + ": "), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.err.find("terminate"), std::string::npos) << args << ": " << r.err;
   }
 }
 

@@ -67,7 +67,7 @@ TEST(ContextIo, SceneFileWithNeighboursObstaclesAndFriction) {
   const Scene s = parse_scene_yaml(
       "name: cell\ntable: {size: [0.4, 0.3, 0.02]}\ntarget: {pose: standing, mass: 0.2}\n"
       "neighbours:\n  - {offset: [0.06, 0, 0]}\n  - {object: cylinder, pose: {position: [0, 0.1, 0]}}\n"
-      "obstacles:\n  - {size: [0.1, 0.02, 0.1], position: [0, -0.06, 0.05], rpy: [0, 0, 90]}\n"
+      "obstacles:\n  - {size: [0.1, 0.02, 0.1], position: [0, -0.08, 0.05], rpy: [0, 0, 90]}\n"
       "friction: {finger_object: 0.3}\ngripper: {base_size: [0.1, 0.08, 0.04], base_mass: 0.8}\n",
       "s.yaml", box());
   EXPECT_EQ(s.name, "cell");

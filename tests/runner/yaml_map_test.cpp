@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 #include <string>
 
+#include "../test_support.hpp"
 #include "geometry/errors.hpp"
 
 namespace glab {
@@ -36,7 +38,7 @@ TEST(LoadYaml, ARepeatedKeyIsRefusedAtItsSecondPlace) {
 }
 
 TEST(LoadYaml, ASecondDocumentIsRefused) {
-  EXPECT_EQ(error_of("length: 0.1\n---\nlength: 0.2\n"), "k.yaml: 2 YAML documents; rule: one document per design file");
+  EXPECT_EQ(error_of("length: 0.1\n---\nlength: 0.2\n"), "k.yaml: more than one YAML document; rule: one document per design file");
   EXPECT_EQ(error_of("---\nlength: 0.1\n"), "");  // one document with its start marker
 }
 
@@ -52,10 +54,29 @@ TEST(LoadYaml, AliasesThatExpandPastTheLimitAreRefused) {
   EXPECT_EQ(error_of(text.str()), "k.yaml: the file expands to more than 100000 YAML nodes; rule: at most 100000");
 }
 
+// yaml-cpp 0.7's LoadAll loops for ever on these (the fuzzers' first finds): the loader says they are malformed.
+TEST(LoadYaml, TextOnWhichYamlCppLoopedIsMalformed) {
+  for (const char* text : {",", "\n,", ", posi1ion:approach: !ide\n", ",\xff\xff\xff\xff\xff\xff\xd4:"})
+    EXPECT_NE(error_of(text).find("malformed YAML"), std::string::npos) << text;
+}
+
 TEST(LoadYaml, MalformedAndEmptyTextAreRefused) {
   EXPECT_EQ(error_of(""), "k.yaml: the design file is empty");
   EXPECT_NE(error_of("a: [1, 2\n").find("k.yaml:"), std::string::npos);
   EXPECT_NE(error_of("a: [1, 2\n").find("malformed YAML"), std::string::npos);
+}
+
+// A file is read only when it is a regular file of at most 16 MiB: a device or an endless file named as a design
+// would be read without end.
+TEST(ReadTextFile, OnlyRegularFilesOfBoundedSizeAreRead) {
+  EXPECT_EQ(test::error_of([] { read_text_file("/dev/zero", "design"); }),
+            "/dev/zero: the design file is not a regular file; rule: a YAML file");
+  const auto big = test::temp_dir() / "big.yaml";
+  std::ofstream(big) << "a: 1\n";
+  std::filesystem::resize_file(big, (std::uintmax_t{16} << 20) + 1);
+  EXPECT_EQ(test::error_of([&] { read_text_file(big.string(), "task"); }),
+            big.string() + ": the task file has 16777217 bytes; rule: at most 16777216 (16 MiB)");
+  EXPECT_NE(test::error_of([] { read_text_file("/nonexistent.yaml", "scene"); }).find("cannot open"), std::string::npos);
 }
 
 }  // namespace

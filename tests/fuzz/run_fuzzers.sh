@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz/fuzz_targets.hpp) with clang, ASan and UBSan in BUILD_DIR, and runs each
+# from its seed corpus (written by write_seed_corpus) and its regression files, with libFuzzer's seed 1, for 10^6
+# executions or SECONDS, whichever comes first. Prints one line per target: executions and crashes (a crash, a
+# sanitizer report, a leak, a hang past 20 s or 3 GB). A crash's input is copied to tests/fuzz/regressions/NAME/ (commit it, with the fix:
+# fuzz_regressions_test runs it from then on) and the script fails.
+#   usage: tests/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [SIMBODY_PREFIX]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$1
+seconds=$2
+prefix=${3:-/opt/gripperlab/simbody}
+targets=(mesh design task scene experiment)
+
+cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize -DGRIPPERLAB_FUZZ=ON \
+  -DGRIPPERLAB_SIMBODY_PREFIX="$prefix" >/dev/null
+cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target write_seed_corpus "${targets[@]/#/fuzz_}"
+corpus="$build/fuzz-corpus"
+rm -rf "$corpus" "$build/fuzz-work" "$build"/fuzz-artifacts
+mkdir -p "$build/fuzz-artifacts"
+"$build/tests/write_seed_corpus" "$corpus"
+
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp"
+failed=0
+for t in "${targets[@]}"; do
+  work="$build/fuzz-work/$t"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
+  mkdir -p "$work"
+  cp "$corpus/$t"/* "$work/"
+  if [[ -d "$root/tests/fuzz/regressions/$t" ]]; then cp "$root/tests/fuzz/regressions/$t"/* "$work/" 2>/dev/null || true; fi
+  log="$build/fuzz-$t.log"
+  status=0
+  "$build/tests/fuzz_$t" -seed=1 -runs=1000000 -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=65536 \
+    -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "$work" >"$log" 2>&1 || status=$?
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  found=("$build/fuzz-artifacts/$t-"*)
+  [[ -e "${found[0]}" ]] || found=()
+  echo "fuzz $t: $runs executions in $seconds s, ${#found[@]} crashes"
+  if ((status != 0 || ${#found[@]} > 0)); then
+    failed=1
+    mkdir -p "$root/tests/fuzz/regressions/$t"
+    for f in "${found[@]}"; do cp "$f" "$root/tests/fuzz/regressions/$t/"; done
+    grep -m1 -A30 "ERROR\|deadly signal\|runtime error\|Timeout\|out-of-memory" "$log" || tail -30 "$log"
+  fi
+done
+exit "$failed"

@@ -1,0 +1,40 @@
+// The gripperlab executable run as a user runs it, for the tests of the command line and of its processes.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace glab {
+
+struct CommandResult {
+  int status = -1;
+  std::string out, err;
+};
+
+inline CommandResult run_gripperlab(const std::string& args) {
+  static int calls = 0;  // each run writes its output beside, not into, the test's own directory
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gripperlab-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(++calls));
+  std::filesystem::create_directories(dir);
+  const std::string cmd = std::string(GRIPPERLAB_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
+                          (dir / "err").string();
+  CommandResult r;
+  const int raw = std::system(cmd.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+}  // namespace glab
