@@ -2,13 +2,14 @@
 // properties need a closed, outward-oriented surface. The treatment, in order:
 //  1. weld vertices closer than `weld_tolerance` x the bounding-box diagonal;
 //  2. drop degenerate faces (repeated or collinear corners) and duplicate faces;
-//  3. split faces at T-junctions (a vertex lying on another face's open edge), which closes cracks without new area;
-//  4. fill each remaining hole (a loop of open edges) with a cap: ear clipping in the loop's best-fit plane, or a fan
+//  3. orient faces consistently across shared edges (a flipped face's edges would look open to steps 4 and 5);
+//  4. split faces at T-junctions (a vertex lying on another face's open edge), which closes cracks without new area;
+//  5. fill each remaining hole (a loop of open edges) with a cap: ear clipping in the loop's best-fit plane, or a fan
 //     around the loop's centroid when the projected loop is not simple;
-//  5. orient faces consistently across shared edges, then turn each connected shell outward (a shell nested inside
-//     an odd number of others is a cavity and is turned inward), so an inside-out file is never simulated inside out.
-//     Nesting is decided per vertex, each by three rays' parities; shells that cross each other (some vertices inside,
-//     some outside) are each turned outward and reported, and such a part is not simulated.
+//  6. orient again, then turn each connected shell outward (a shell nested inside an odd number of others is a cavity
+//     and is turned inward), so an inside-out file is never simulated inside out. Nesting is decided per vertex, each
+//     by three rays' parities; shells that cross each other (some vertices inside, some outside) are each turned
+//     outward and reported, and such a part is not simulated.
 // What is found and done is reported; a mesh that is still not watertight keeps a warning and `closed == false`.
 #pragma once
 

@@ -4,8 +4,8 @@
 // gripper base moved by a prescribed motion along the planned path, and two fingers on sliders with joint stops at
 // [jawdist/2, jawdist/2 + stroke/2]. Each finger is driven by a position servo that follows a closing ramp and
 // saturates at the design's force, like an off-the-shelf electric gripper; a damper couples the two fingers' sideways
-// mode. Contact: contact.hpp. Integration: semi-explicit Euler at a fixed step, with the friction anchors committed
-// between steps.
+// mode. Contact: sim/contact_types.hpp and sim/detail/contact_forces.hpp (the model: docs/physics.md). Integration:
+// semi-explicit Euler at a fixed step, with the friction anchors committed between steps.
 #pragma once
 
 #include <Eigen/Geometry>
