@@ -333,7 +333,7 @@ void fill_holes(TriangleMesh& mesh, RepairReport& report) {
 // (slanted to miss the axis-aligned faces CAD parts are full of), by majority, so one grazing ray does not decide;
 // `on` when a ray meets the surface within a few `step`s of p (shells touching there).
 enum class Side { outside, inside, on };
-Side side_of(const RayCaster& rays, const Eigen::Vector3d& p, double step) {
+Side side_of(const RayCaster& rays, const Eigen::Vector3d& p, double step, std::size_t faces) {
   static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
                                           Eigen::Vector3d(-0.6123, 0.3541, 0.7071).normalized(),
                                           Eigen::Vector3d(0.2357, -0.9428, 0.2357).normalized()};
@@ -344,7 +344,7 @@ Side side_of(const RayCaster& rays, const Eigen::Vector3d& p, double step) {
     while (auto h = rays.first_hit(p, dir, t)) {
       if (h->distance < 4 * step) return Side::on;
       t = h->distance + step;
-      if (++hits > 1000000) break;
+      if (static_cast<std::size_t>(++hits) > faces) break;  // a ray meets each face once: more is float round-off
     }
     odd += hits % 2;
   }
@@ -384,7 +384,7 @@ std::vector<int> nesting_depths(const TriangleMesh& mesh, const std::vector<std:
       std::size_t inside = 0, outside = 0;
       for (int v : verts[s]) {
         if (std::binary_search(verts[o].begin(), verts[o].end(), v)) continue;  // shared: on both surfaces
-        const Side side = side_of(*casters[o], mesh.vertices[v], step);
+        const Side side = side_of(*casters[o], mesh.vertices[v], step, shells[o].size());
         inside += side == Side::inside ? 1 : 0;
         outside += side == Side::outside ? 1 : 0;
       }

@@ -33,8 +33,10 @@ for t in "${targets[@]}"; do
   "$build/tests/fuzz_$t" -seed=1 -runs=1000000 -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "$work" >"$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  found=("$build/fuzz-artifacts/$t-"*)
-  [[ -e "${found[0]}" ]] || found=()
+  found=()  # crashes, sanitizer reports, leaks, hangs, memory blow-ups; not libFuzzer's "slow-unit" notes
+  for kind in crash leak timeout oom; do
+    for f in "$build/fuzz-artifacts/$t-$kind-"*; do [[ -e $f ]] && found+=("$f"); done
+  done
   echo "fuzz $t: $runs executions in $seconds s, ${#found[@]} crashes"
   if ((status != 0 || ${#found[@]} > 0)); then
     failed=1
