@@ -46,6 +46,7 @@ find_package(NLopt REQUIRED)  # Nelder-Mead for design optimisation
 find_package(CGAL REQUIRED)   # mesh booleans for the molded-finger baseline
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)  # XXH3-128, the content hash of every cache key
 
 # Warnings for our own targets only (third-party headers are included as SYSTEM by their imported targets).
 add_library(gripperlab_warnings INTERFACE)

@@ -1,5 +1,7 @@
 # geometry: meshes (import, repair, mass properties), built-in objects, the finger and its feasibility indices.
 add_library(geometry
+  content_hash.cpp
+  pose_json.cpp
   mesh.cpp
   mass_properties.cpp
   mesh_repair.cpp
@@ -19,7 +21,9 @@ add_library(geometry
   detail/polygon.cpp
   detail/arrangement.cpp)
 target_include_directories(geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp embree fcl Qhull::qhull_r CGAL::CGAL gripperlab_warnings)
+target_link_libraries(geometry PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PkgConfig::xxhash assimp::assimp embree fcl Qhull::qhull_r CGAL::CGAL gripperlab_warnings)
 # GCC 12 reports a false "may be used uninitialized" inside CGAL's own Epic_converter (inlined from its headers)
 # when building with the sanitizers; the warning is CGAL's, not ours, so it is silenced for this one file only.
-set_source_files_properties(mesh_boolean.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(mesh_boolean.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()

@@ -15,6 +15,14 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The environment failed, not the input: a file or database that cannot be written or read for a reason other than
+// its content (a full disk, a device error, a lock held too long, a folder that cannot be made). One line naming the
+// file and the system's reason.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace glab
 
 // Internal invariant: a broken one is a bug, never bad input, so it aborts in every build type.

@@ -150,7 +150,7 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
 
 void save_stl(const TriangleMesh& mesh, const std::filesystem::path& path, const std::string& header) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path.string() + ": cannot open for writing");
+  if (!out) throw IoError(path.string() + ": cannot open for writing");
   char head[80] = {};
   std::memcpy(head, header.data(), std::min<std::size_t>(header.size(), sizeof(head)));
   out.write(head, sizeof(head));
@@ -166,7 +166,7 @@ void save_stl(const TriangleMesh& mesh, const std::filesystem::path& path, const
     const std::uint16_t attributes = 0;
     out.write(reinterpret_cast<const char*>(&attributes), sizeof(attributes));
   }
-  if (!out) throw InputError(path.string() + ": write failed");
+  if (!out) throw IoError(path.string() + ": write failed");
 }
 
 }  // namespace glab

@@ -1,11 +1,12 @@
 #include "geometry/signed_distance.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <list>
 #include <mutex>
 
+#include "geometry/content_hash.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/ray_caster.hpp"
 
@@ -192,18 +193,12 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
 namespace {
 
 struct CachedField {
-  std::uint64_t key;
+  Hash128 key;
   double cell, band;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> faces;
   std::shared_ptr<const SignedDistanceField> field;
 };
-
-std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
 
 }  // namespace
 
@@ -211,9 +206,7 @@ std::shared_ptr<const SignedDistanceField> SignedDistanceField::shared(const Tri
                                                                        double band) {
   static std::mutex mutex;
   static std::list<CachedField> cache;  // most recently used first
-  std::uint64_t key = 14695981039346656037ull;
-  key = fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(Eigen::Vector3d), key);
-  key = fnv1a(mesh.faces.data(), mesh.faces.size() * sizeof(mesh.faces[0]), key);
+  const Hash128 key = mesh_hash(mesh);
   auto same = [&](const CachedField& c) {
     return c.key == key && c.cell == cell && c.band == band && c.vertices == mesh.vertices && c.faces == mesh.faces;
   };

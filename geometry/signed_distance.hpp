@@ -40,7 +40,7 @@ class SignedDistanceField {
 
   // Distance at p (mesh frame); outside the grid, +band. With `gradient`, also its gradient where the distance is
   // negative (zero elsewhere: contact needs directions inside only).
-  // Inline: it is the inner loop of every contact evaluation, in another library (1.5% fewer instructions a grasp).
+  // Inline: it is the inner loop of every contact evaluation, which lives in another library.
   double distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
 
   double cell() const { return cell_; }

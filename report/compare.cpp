@@ -46,15 +46,6 @@ Index flatten(const ResultsDb& db, const std::string& experiment) {
   return out;
 }
 
-std::string pick_experiment(const ResultsDb& db, const std::string& wanted) {
-  if (!wanted.empty()) return wanted;
-  const auto names = db.experiments();
-  if (names.size() != 1)
-    throw InputError(db.path().string() + ": holds " + std::to_string(names.size()) +
-                     " experiments; rule: name one with --experiment");
-  return names.front();
-}
-
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4f", v);
@@ -72,7 +63,7 @@ std::string bracket(double low, double high) {
 
 Comparison compare_results(const ResultsDb& old_db, const ResultsDb& new_db, const std::string& experiment) {
   Comparison c;
-  c.experiment = pick_experiment(new_db, experiment);
+  c.experiment = new_db.experiment_named(experiment);
   if (old_db.experiment_cells(c.experiment).empty())
     throw InputError(old_db.path().string() + ": no experiment '" + c.experiment + "' to compare with");
   const Index a = flatten(old_db, c.experiment), b = flatten(new_db, c.experiment);

@@ -9,7 +9,7 @@
 #include <set>
 
 #include "geometry/errors.hpp"
-#include "report/report_pictures.hpp"
+#include "report/detail/report_pictures.hpp"
 #include "report/svg_chart.hpp"
 
 namespace glab {
@@ -315,8 +315,8 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
   std::string rows;
   std::vector<const CellData*> evaluates;
   for (const CellData& c : cells) {
-    if (c.cell.kind == "evaluate") evaluates.push_back(&c);
-    if (c.cell.kind == "sweep") continue;
+    if (c.cell.kind == StudyKind::evaluate) evaluates.push_back(&c);
+    if (c.cell.kind == StudyKind::sweep) continue;
     const std::string name = html_escape(c.cell.study + " / " + c.cell.object + " / " + c.cell.task + " / " + c.cell.design);
     for (std::size_t i = 0; i < c.links.size(); ++i) rows += evaluation_row(name, c.links[i], c.evaluations[i]);
   }
@@ -350,9 +350,9 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
 
   std::string slices, sweeps, optimisations;
   for (const CellData& c : cells) {
-    if (c.cell.kind == "slice" || c.cell.kind == "slice2d") slices += slice_section(c);
-    if (c.cell.kind == "sweep") sweeps += sweep_section(c, db);
-    if (c.cell.kind == "optimize") optimisations += optimize_section(c, pictures);
+    if (is_slice(c.cell.kind)) slices += slice_section(c);
+    if (c.cell.kind == StudyKind::sweep) sweeps += sweep_section(c, db);
+    if (c.cell.kind == StudyKind::optimize) optimisations += optimize_section(c, pictures);
   }
   if (!slices.empty()) h += "<h2>Index landscapes</h2>" + slices;
   if (!sweeps.empty()) h += "<h2>Success spaces</h2><div class=grid>" + sweeps + "</div>";
@@ -375,14 +375,14 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
   const std::filesystem::path partial = out.string() + ".partial";
   {
     std::ofstream file(partial, std::ios::binary);
-    if (!file) throw InputError(out.string() + ": cannot open the report for writing (as " + partial.string() + ")");
+    if (!file) throw IoError(out.string() + ": cannot open the report for writing (as " + partial.string() + ")");
     file << h;
     file.close();
-    if (!file) throw InputError(partial.string() + ": the report could not be written in full");
+    if (!file) throw IoError(partial.string() + ": the report could not be written in full");
   }
   std::error_code ec;
   std::filesystem::rename(partial, out, ec);
-  if (ec) throw InputError(out.string() + ": cannot replace the report (" + ec.message() + ")");
+  if (ec) throw IoError(out.string() + ": cannot replace the report (" + ec.message() + ")");
 }
 
 }  // namespace glab

@@ -13,7 +13,7 @@ namespace glab {
 namespace {
 
 constexpr int kApplicationId = 0x474c4142;  // "GLAB"
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;  // 2: keys are XXH3-128 (32 hex digits); 1 had 64-bit FNV-1a keys
 
 const char* const kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS experiments(name TEXT PRIMARY KEY, text TEXT NOT NULL, cells TEXT NOT NULL);
@@ -37,12 +37,21 @@ std::string file_of(sqlite3* db) {
   return f && *f ? f : "results database";
 }
 
+// A failed SQLite call: a file that is not a database, or a damaged one, is bad input; anything else (a full disk, an
+// I/O error, a lock held past the timeout, a read-only file) is the environment's.
+[[noreturn]] void sqlite_failure(int rc, const std::string& what) {
+  const int primary = rc & 0xff;
+  if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT)
+    throw InputError(what + "; rule: a results database gripperlab wrote (this file is not one, or is damaged)");
+  throw IoError(what);
+}
+
 // One prepared statement; columns and parameters are 0-based and 1-based as in SQLite.
 class Statement {
  public:
   Statement(sqlite3* db, const std::string& sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-      throw InputError(file_of(db) + ": " + sqlite3_errmsg(db) + " in: " + sql);
+    if (const int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr); rc != SQLITE_OK)
+      sqlite_failure(rc, file_of(db) + ": " + sqlite3_errmsg(db) + " in: " + sql);
   }
   ~Statement() { sqlite3_finalize(s_); }
   Statement(const Statement&) = delete;
@@ -72,7 +81,7 @@ class Statement {
     const int rc = sqlite3_step(s_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw InputError(file_of(db_) + ": " + sqlite3_errmsg(db_));
+    sqlite_failure(rc, file_of(db_) + ": " + sqlite3_errmsg(db_));
   }
   void run() {
     step();
@@ -113,10 +122,10 @@ class Transaction {
  private:
   void exec(const char* sql) {
     char* err = nullptr;
-    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    if (const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &err); rc != SQLITE_OK) {
       const std::string msg = err ? err : "unknown error";
       sqlite3_free(err);
-      throw InputError(file_of(db_) + ": " + sql + ": " + msg);
+      sqlite_failure(rc, file_of(db_) + ": " + sql + ": " + msg);
     }
   }
   sqlite3* db_;
@@ -137,46 +146,25 @@ std::string num(double v) {
   return std::string(buf, r.ptr);
 }
 
+void require_schema(const std::filesystem::path& file, std::int64_t version) {
+  if (version != kSchemaVersion)
+    throw InputError(file.string() + ": results database schema " + std::to_string(version) +
+                     (version < kSchemaVersion ? " (an older gripperlab's, with other cache keys)" : "") +
+                     "; rule: this gripperlab reads schema " + std::to_string(kSchemaVersion) +
+                     " (run into a new --out folder)");
+}
+
 }  // namespace
-
-nlohmann::json pose_to_json(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.rotation());
-  const Eigen::Vector3d& p = X.translation();
-  return {{"position", {p.x(), p.y(), p.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-Eigen::Isometry3d pose_from_json(const nlohmann::json& j) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const auto& p = j.at("position");
-  const auto& q = j.at("quaternion_wxyz");
-  X.translation() << p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>();
-  X.linear() = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
-                                  q.at(3).get<double>())
-                   .normalized()
-                   .toRotationMatrix();
-  return X;
-}
-
-std::string content_hash(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(file) {
   if (read_only && !std::filesystem::exists(file))
     throw InputError(file.string() + ": no such results database");
   const int flags = read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-  if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+  if (const int rc = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr); rc != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw InputError(file.string() + ": cannot open the results database (" + msg + ")");
+    sqlite_failure(rc, file.string() + ": cannot open the results database (" + msg + ")");
   }
   sqlite3_busy_timeout(db_, 60000);  // a reader and a writer wait for each other's transactions
   try {
@@ -190,29 +178,32 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(
     if (!empty && app != kApplicationId)
       throw InputError(file.string() + ": not a GripperLab results database (application_id " + std::to_string(app) +
                        ")");
+    if (read_only && empty) throw InputError(file.string() + ": the results database is empty");
+    // Before anything is written: an older schema's database is refused as it is, never upgraded in place.
+    if (!empty) require_schema(file, scalar("PRAGMA user_version"));
     if (!read_only) {
       exec("PRAGMA journal_mode=WAL");
       exec("PRAGMA synchronous=NORMAL");  // WAL + NORMAL: a killed process loses no committed transaction
-      // The tables and the header's ids in one transaction: a process killed while creating the database leaves it
-      // empty (and so rebuilt by the next run), never tables without the application id.
-      Transaction create(db_);
-      exec(kSchema);
-      exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
-      exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
-      create.commit();
-    } else if (empty) {
-      throw InputError(file.string() + ": the results database is empty");
+      if (empty) {
+        // The tables and the header's ids in one transaction: a process killed while creating the database leaves
+        // it empty (and so rebuilt by the next run), never tables without the application id.
+        Transaction create(db_);
+        exec(kSchema);
+        exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
+        exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+        create.commit();
+      }
     }
-    const std::int64_t version = scalar("PRAGMA user_version");
-    if (version != kSchemaVersion)
-      throw InputError(file.string() + ": results database schema " + std::to_string(version) +
-                       "; rule: this gripperlab reads schema " + std::to_string(kSchemaVersion));
   } catch (const InputError& e) {
     sqlite3_close(db_);
     db_ = nullptr;
     const std::string what = e.what();
     if (what.rfind(file.string(), 0) == 0) throw;
     throw InputError(file.string() + ": " + what);
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
   }
 }
 
@@ -220,10 +211,10 @@ ResultsDb::~ResultsDb() { sqlite3_close(db_); }
 
 void ResultsDb::exec(const char* sql) const {
   char* err = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &err); rc != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
-    throw InputError(path_.string() + ": " + msg);
+    sqlite_failure(rc, path_.string() + ": " + msg);
   }
 }
 
@@ -312,7 +303,11 @@ std::optional<StoredCell> ResultsDb::cell(const std::string& key) const {
   c.key = key;
   c.experiment = s.text(0);
   c.ordinal = static_cast<int>(s.integer(1));
-  c.kind = s.text(2);
+  const std::optional<StudyKind> kind = study_kind_from_name(s.text(2));
+  if (!kind)
+    throw InputError(file_of(db_) + ": cell " + key + " has the kind '" + s.text(2) +
+                     "'; rule: a results database gripperlab wrote (the file is damaged)");
+  c.kind = *kind;
   c.study = s.text(3);
   c.object = s.text(4);
   c.task = s.text(5);
@@ -330,7 +325,7 @@ void ResultsDb::put_cell(const StoredCell& c, const std::vector<CellEvaluation>&
       .bind(1, c.key)
       .bind(2, c.experiment)
       .bind(3, c.ordinal)
-      .bind(4, c.kind)
+      .bind(4, std::string(study_kind_name(c.kind)))
       .bind(5, c.study)
       .bind(6, c.object)
       .bind(7, c.task)
@@ -355,9 +350,7 @@ std::vector<CellEvaluation> ResultsDb::cell_evaluations(const std::string& cell_
 
 std::string ResultsDb::put_mesh(const TriangleMesh& m) {
   const std::size_t vbytes = m.vertices.size() * sizeof(Eigen::Vector3d), fbytes = m.faces.size() * sizeof(m.faces[0]);
-  std::string all(reinterpret_cast<const char*>(m.vertices.data()), vbytes);
-  all.append(reinterpret_cast<const char*>(m.faces.data()), fbytes);
-  const std::string key = content_hash(all);
+  const std::string key = mesh_hash(m).hex();
   Statement(db_, "INSERT OR IGNORE INTO meshes(key, vertices, faces) VALUES(?, ?, ?)")
       .bind(1, key)
       .bind_blob(2, m.vertices.data(), vbytes)
@@ -395,6 +388,15 @@ nlohmann::json ResultsDb::runs() const {
   nlohmann::json v = nlohmann::json::array();
   while (s.step()) v.push_back(s.json(0));
   return v;
+}
+
+std::string ResultsDb::experiment_named(const std::string& wanted) const {
+  if (!wanted.empty()) return wanted;
+  const auto names = experiments();
+  if (names.size() != 1)
+    throw InputError(path_.string() + ": holds " + std::to_string(names.size()) +
+                     " experiments; rule: name one with --experiment");
+  return names.front();
 }
 
 std::string ResultsDb::results_digest() const {
@@ -437,7 +439,7 @@ void ResultsDb::export_csv(const std::filesystem::path& dir) const {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   std::ofstream ev(dir / "evaluations.csv"), gr(dir / "grasps.csv");
-  if (!ev || !gr) throw InputError(dir.string() + ": cannot write the CSV files there");
+  if (!ev || !gr) throw IoError(dir.string() + ": cannot write the CSV files there");
   const char* indices[] = {"S", "R", "C", "W", "A"};
   ev << "experiment,cell,ordinal,kind,object,task,design,label,evaluation";
   std::vector<std::string> params;

@@ -16,6 +16,10 @@
 // primary keys and writes are INSERT OR IGNORE: a restarted run cannot double anything.
 #pragma once
 
+#include "geometry/content_hash.hpp"
+#include "geometry/pose_json.hpp"
+#include "report/study_kind.hpp"
+
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
@@ -52,7 +56,8 @@ struct StoredCell {
   std::string key;
   std::string experiment;
   int ordinal = 0;  // position in the experiment's expansion
-  std::string kind, study, object, task, design;
+  StudyKind kind = StudyKind::evaluate;
+  std::string study, object, task, design;
   nlohmann::json definition;  // every input that went into its key
   nlohmann::json result;      // a cell kind's own summary (best trial, class shares, ...)
   double seconds = 0;
@@ -76,6 +81,8 @@ class ResultsDb {
   // The cell keys of the experiment's latest expansion (empty when unknown).
   std::vector<std::string> experiment_cells(const std::string& name) const;
   std::vector<std::string> experiments() const;
+  // `wanted`, or when it is empty the one experiment the database holds (InputError when it holds several or none).
+  std::string experiment_named(const std::string& wanted) const;
   std::string experiment_text(const std::string& name) const;
 
   std::optional<StoredEvaluation> evaluation(const std::string& key) const;
@@ -107,12 +114,5 @@ class ResultsDb {
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
 };
-
-// Poses in the results' JSON: {"position": [x, y, z], "quaternion_wxyz": [w, x, y, z]}.
-nlohmann::json pose_to_json(const Eigen::Isometry3d& X);
-Eigen::Isometry3d pose_from_json(const nlohmann::json& j);  // the quaternion normalised
-
-// 16 hex digits of a 64-bit FNV-1a hash: the content addresses of the cache.
-std::string content_hash(const std::string& bytes);
 
 }  // namespace glab

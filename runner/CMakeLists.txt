@@ -5,15 +5,18 @@ add_library(runner
   cli.cpp
   design_io.cpp
   context_io.cpp
-  yaml_map.cpp
+  context.cpp
+  detail/yaml_map.cpp
   optimizer.cpp
   experiment.cpp
   batch.cpp
-  sweep.cpp
+  detail/sweep.cpp
+  detail/record_json.cpp
+  detail/progress.cpp
   commands/plan_command.cpp
   commands/simulate_command.cpp
   commands/bench_command.cpp
-  commands/evaluation_io.cpp
+  commands/evaluation_options.cpp
   commands/evaluate_command.cpp
   commands/optimize_command.cpp
   commands/slice_command.cpp

@@ -15,12 +15,15 @@
 #include "geometry/errors.hpp"
 #include "geometry/objects.hpp"
 #include "report/results_db.hpp"
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/detail/progress.hpp"
+#include "runner/detail/record_json.hpp"
+#include "sim/parallel.hpp"
+#include "runner/context.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
 #include "runner/optimizer.hpp"
-#include "runner/sweep.hpp"
-#include "runner/yaml_map.hpp"
+#include "runner/detail/sweep.hpp"
+#include "runner/detail/yaml_map.hpp"
 
 namespace glab {
 namespace {
@@ -48,12 +51,6 @@ std::string scene_content_of(const std::string& name_or_path) {
   return "file:" + content_hash(all);
 }
 
-std::string mesh_hash(const TriangleMesh& m) {
-  std::string bytes(reinterpret_cast<const char*>(m.vertices.data()), m.vertices.size() * sizeof(Eigen::Vector3d));
-  bytes.append(reinterpret_cast<const char*>(m.faces.data()), m.faces.size() * sizeof(m.faces[0]));
-  return content_hash(bytes);
-}
-
 json design_parameters(const FingerDesign& d) {
   json j = design_to_json(d);
   j.erase("name");
@@ -62,24 +59,17 @@ json design_parameters(const FingerDesign& d) {
 
 std::string design_key(const FingerDesign& d) { return content_hash(design_parameters(d).dump()); }
 
-FingerDesign resolve(const DesignDef& d) {
-  FingerDesign design = d.file.empty() ? FingerDesign{} : load_design_file(d.file);
-  for (const auto& o : d.overrides) apply_override(design, o);
-  design.name = d.name;
-  return design;
-}
-
 json study_json(const StudyDef& s) {
-  json j = {{"kind", s.kind}, {"name", s.name}, {"grasps", s.grasps}, {"seed", s.seed},
+  json j = {{"kind", study_kind_name(s.kind)}, {"name", s.name}, {"grasps", s.grasps}, {"seed", s.seed},
             {"weights", s.weights}};
-  if (s.kind == "slice" || s.kind == "slice2d")
+  if (is_slice(s.kind))
     j["axes"].push_back({{"param", s.first.param}, {"from", s.first.from}, {"to", s.first.to}, {"steps", s.first.steps}});
-  if (s.kind == "slice2d")
+  if (s.kind == StudyKind::slice2d)
     j["axes"].push_back(
         {{"param", s.second.param}, {"from", s.second.from}, {"to", s.second.to}, {"steps", s.second.steps}});
   for (const OffsetAxis& a : s.offsets)
     j["offsets"].push_back({{"axis", a.axis}, {"from", a.from}, {"to", a.to}, {"step", a.step}});
-  if (s.kind == "optimize") {
+  if (s.kind == StudyKind::optimize) {
     j["params"] = s.params;
     for (const auto& [name, b] : s.bounds) j["bounds"][name] = {b.first, b.second};
     j["seed_designs"] = s.seed_designs;
@@ -113,7 +103,7 @@ class KeyMaker {
       SceneObject target;
       target.name = r.name;
       target.mesh = std::make_shared<const TriangleMesh>(r.mesh);
-      it = objects_.emplace(c.object->name, Loaded{mesh_hash(r.mesh), target, {}}).first;
+      it = objects_.emplace(c.object->name, Loaded{mesh_hash(r.mesh).hex(), target, {}}).first;
     }
     if (it->second.scenes_checked.insert(c.task->scene).second) {
       try {
@@ -136,7 +126,7 @@ class KeyMaker {
   }
   std::string cell_key(const Cell& c, const json& context) const {
     const json j = {{"experiment", e_.name}, {"ordinal", c.ordinal}, {"study", study_json(*c.study)},
-                    {"context", context}, {"design", design_key(resolve(*c.design))}};
+                    {"context", context}, {"design", design_key(design_with_overrides(c.design->file, c.design->overrides))}};
     return content_hash(j.dump());
   }
 
@@ -155,7 +145,7 @@ class KeyMaker {
 class BatchProgress {
  public:
   BatchProgress(std::size_t cells, std::size_t grasps, bool enabled)
-      : cells_(cells), grasps_(grasps), tty_(enabled && ::isatty(STDERR_FILENO) != 0), log_(enabled && !tty_) {}
+      : cells_(cells), grasps_(grasps), line_(enabled), log_(enabled && !line_.on_terminal()) {}
   void grasps_done(std::size_t planned_done, std::size_t simulated) {  // from worker threads too
     const std::lock_guard<std::mutex> lock(mutex_);
     done_grasps_ = std::max(done_grasps_, planned_done);
@@ -165,32 +155,22 @@ class BatchProgress {
   void cell_finished(const std::string& label, const std::string& status) {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++done_cells_;
-    if (log_) std::fprintf(stderr, "[%zu/%zu] %s: %s\n", done_cells_, cells_, label.c_str(), status.c_str());
+    if (log_) line_.log("[" + std::to_string(done_cells_) + "/" + std::to_string(cells_) + "] " + label + ": " + status);
     draw();
   }
-  void finish() {
-    if (tty_ && drawn_) std::fprintf(stderr, "\n");
-  }
-  void warn(const std::string& line) {  // always shown, on its own line
-    const std::lock_guard<std::mutex> lock(mutex_);
-    std::fprintf(stderr, "%s%s\n", tty_ && drawn_ ? "\n" : "", line.c_str());
-    drawn_ = false;
-  }
+  void finish() { line_.finish(); }
+  void warn(const std::string& line) { line_.log(line); }  // always shown, on its own line
 
  private:
   void draw() {
-    if (!tty_) return;
-    const double s = since(start_);
-    const double rate = static_cast<double>(simulated_) / std::max(s, 1e-9);
-    const double left = static_cast<double>(grasps_ > done_grasps_ ? grasps_ - done_grasps_ : 0);
-    std::fprintf(stderr, "\rcells %zu/%zu, grasps %zu/%zu, %.1f grasps/s, ETA %s   ", done_cells_, cells_,
-                 done_grasps_, grasps_, rate, rate > 0 ? (std::to_string(static_cast<long>(left / rate)) + " s").c_str() : "-");
-    drawn_ = true;
+    if (line_.on_terminal())
+      line_.draw("cells " + std::to_string(done_cells_) + "/" + std::to_string(cells_) + ", grasps " +
+                 line_.rate_and_eta(done_grasps_, grasps_, static_cast<double>(simulated_)));
   }
   std::size_t cells_, grasps_, done_cells_ = 0, done_grasps_ = 0, simulated_ = 0;
-  bool tty_, log_, drawn_ = false;
+  ProgressLine line_;
+  bool log_;
   std::mutex mutex_;
-  Clock::time_point start_ = Clock::now();
 };
 
 struct Evaluated {
@@ -206,7 +186,7 @@ class CellRunner {
   CellRunner(const Experiment& e, const Cell& cell, const json& context, int threads, ResultsDb& db,
              BatchSummary& summary, BatchProgress& progress, std::size_t& planned_done)
       : cell_(cell), context_(context), db_(db), summary_(summary), progress_(progress), planned_done_(planned_done) {
-    ContextArgs a;
+    ContextSpec a;
     a.object = cell.object->object;
     a.unit = cell.object->unit;
     a.task = cell.task->task;
@@ -225,7 +205,7 @@ class CellRunner {
     es_.weights = parse_weights(s.weights, Weights{0, 0, 0, 0, 0, 0, 0});
     es_.limits.stress_limit = e.stress_limit;
     es_.limits.max_volume = e.volume_limit_cm3 * 1e-6;
-    es_.robustness = s.kind != "optimize" || es_.weights.R > 0;  // optimising without R skips a quarter of the cost
+    es_.robustness = s.kind != StudyKind::optimize || es_.weights.R > 0;  // optimising without R skips a quarter of the cost
   }
 
   const LoadedContext& context() const { return ctx_; }
@@ -322,20 +302,13 @@ class CellRunner {
                  {"weights", cell_.study->weights}};
     s.seconds = e.wall_s;
     std::vector<StoredGrasp> grasps;
-    for (std::size_t i = 0; i < e.records.size(); ++i) {
-      json r = record_to_json(e.records[i]);
-      r.erase("wall_ms");
-      r["index"] = e.targets[i].index;
-      r["X_OG"] = pose_to_json(e.targets[i].X_OG);
-      grasps.push_back({0, static_cast<int>(i), outcome_name(e.records[i].outcome), r, e.records[i].wall_ms});
-    }
-    for (std::size_t i = 0; i < e.perturbed.size(); ++i) {
-      json r = record_to_json(e.perturbed[i]);
-      r.erase("wall_ms");
-      r["perturbs"] = e.targets[e.perturbed_of[i]].index;
-      r["X_WG"] = pose_to_json(e.perturbed_X_WG[i]);
-      grasps.push_back({1, static_cast<int>(i), outcome_name(e.perturbed[i].outcome), r, e.perturbed[i].wall_ms});
-    }
+    for (std::size_t i = 0; i < e.records.size(); ++i)
+      grasps.push_back(stored_grasp(0, static_cast<int>(i), e.records[i],
+                                    {{"index", e.targets[i].index}, {"X_OG", pose_to_json(e.targets[i].X_OG)}}));
+    for (std::size_t i = 0; i < e.perturbed.size(); ++i)
+      grasps.push_back(stored_grasp(1, static_cast<int>(i), e.perturbed[i],
+                                    {{"perturbs", e.targets[e.perturbed_of[i]].index},
+                                     {"X_WG", pose_to_json(e.perturbed_X_WG[i])}}));
     db_.put_evaluation(s, grasps);
     ++summary_.evaluations_simulated;
     summary_.grasps_simulated += e.records.size() + e.perturbed.size();
@@ -373,13 +346,10 @@ class CellRunner {
     s.summary = {{"valid", true}, {"offsets", offsets}, {"nominal_X_OG", pose_to_json(ctx_.nominal_X_OG)}};
     s.seconds = since(start);
     std::vector<StoredGrasp> grasps;
-    for (std::size_t i = 0; i < r.records.size(); ++i) {
-      json j = record_to_json(r.records[i]);
-      j.erase("wall_ms");
-      j["class"] = r.classes[i];
-      j["offset"] = i == 0 ? json::array() : json(r.offsets[i - 1]);
-      grasps.push_back({2, static_cast<int>(i), outcome_name(r.records[i].outcome), j, r.records[i].wall_ms});
-    }
+    for (std::size_t i = 0; i < r.records.size(); ++i)
+      grasps.push_back(stored_grasp(2, static_cast<int>(i), r.records[i],
+                                    {{"class", r.classes[i]},
+                                     {"offset", i == 0 ? json::array() : json(r.offsets[i - 1])}}));
     db_.put_evaluation(s, grasps);
     ++summary_.evaluations_simulated;
     summary_.grasps_simulated += r.records.size();
@@ -457,13 +427,13 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
                    {"fingers", runner.fingers(runner.context().gripper.design)}};
   std::vector<CellEvaluation> evaluations;
   const StudyDef& s = *c.study;
-  if (s.kind == "evaluate") {
+  if (s.kind == StudyKind::evaluate) {
     const Evaluated x = runner.evaluate(runner.context().gripper.design);
     evaluations.push_back({x.key, json::object()});
     sc.result = {{"Q", x.indices.Q}, {"valid", x.valid}};
-  } else if (s.kind == "slice" || s.kind == "slice2d") {
+  } else if (is_slice(s.kind)) {
     const ParameterInfo* p1 = find_finger_parameter(s.first.param);
-    const ParameterInfo* p2 = s.kind == "slice2d" ? find_finger_parameter(s.second.param) : nullptr;
+    const ParameterInfo* p2 = s.kind == StudyKind::slice2d ? find_finger_parameter(s.second.param) : nullptr;
     const std::vector<double> v1 = axis_values(s.first), v2 = p2 ? axis_values(s.second) : std::vector<double>{0};
     json best;
     double best_q = -1;
@@ -493,9 +463,9 @@ StoredCell run_cell(const Experiment& e, const Cell& c, const std::string& key, 
       progress.warn("warning: " + c.label() + ": " + std::to_string(invalid) + " of " +
                     std::to_string(evaluations.size()) + " slice points are not valid designs and score Q = 0 (the "
                     "first: " + first_invalid + ")");
-  } else if (s.kind == "sweep") {
+  } else if (s.kind == StudyKind::sweep) {
     sc.result = runner.sweep(evaluations);
-  } else if (s.kind == "optimize") {
+  } else if (s.kind == StudyKind::optimize) {
     sc.result = runner.optimize(evaluations);
   }
   sc.seconds = since(start);
@@ -594,7 +564,7 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
-  if (ec) throw InputError(o.out.string() + ": cannot create the output folder (" + ec.message() + ")");
+  if (ec) throw IoError(o.out.string() + ": cannot create the output folder (" + ec.message() + ")");
   ResultsDb db(results_path(o.out));
   const std::string source = std::filesystem::weakly_canonical(std::filesystem::absolute(e.source)).string();
   require_same_experiment(db, e, source);
@@ -633,6 +603,8 @@ BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
           run_cell(e, c, cell_keys[i], contexts[i], threads, db, summary, progress, planned_done);
       ++summary.cells_done;
       progress.cell_finished(c.label(), status_of(sc) + ", " + std::to_string(static_cast<long>(sc.seconds)) + " s");
+    } catch (const IoError&) {
+      throw;  // the database or the disk failed: every later cell would too
     } catch (const std::exception& err) {
       // One bad cell does not stop the batch: its error is reported and the exit status says so.
       ++summary.cells_failed;

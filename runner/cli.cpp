@@ -1,39 +1,38 @@
 #include "runner/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "geometry/errors.hpp"
+#include "runner/exit_codes.hpp"
 #include "runner/commands/commands.hpp"
 #include "runner/design_io.hpp"
 
 namespace glab {
 
-void add_design_options(CLI::App& cmd, DesignArgs& args) {
-  cmd.add_option("--design", args.file, "Design YAML (lengths in m, angles in degrees, force in N)");
-  cmd.add_option("--set", args.overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)");
+void add_threads_option(CLI::App& cmd, int& threads) {
+  cmd.add_option("--threads", threads, "Worker threads (0: one per core); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
 }
 
-FingerDesign resolve_design(const DesignArgs& args) {
-  FingerDesign design = args.file.empty() ? FingerDesign{} : load_design_file(args.file);
-  for (const auto& o : args.overrides) apply_override(design, o);
-  validate(design);
-  return design;
+void add_design_options(CLI::App& cmd, DesignSpec& args) {
+  cmd.add_option("--design", args.file, "Design YAML (lengths in m, angles in degrees, force in N)");
+  cmd.add_option("--set", args.overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)");
 }
 
 std::ofstream open_output_file(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw InputError(path + ": cannot create its folder " + parent.string() + " (" + ec.message() + ")");
+  if (ec) throw IoError(path + ": cannot create its folder " + parent.string() + " (" + ec.message() + ")");
   std::ofstream file(path);
-  if (!file) throw InputError(path + ": cannot open for writing");
+  if (!file) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   return file;
-}
-
-void print_mesh_warnings(const std::string& source, const RepairReport& report) {
-  for (const auto& w : report.warnings) std::cerr << "warning: " << source << ": " << w << "\n";
 }
 
 int run_cli(int argc, char** argv) {
@@ -52,13 +51,28 @@ int run_cli(int argc, char** argv) {
   add_bench_command(app);
   int exit_code = 0;
   add_run_commands(app, exit_code);
+  // Every error ends as one line on stderr and its exit code (runner/exit_codes.hpp); nothing escapes main().
+  auto fail = [](int code, const std::string& what) {
+    std::string line = what;
+    for (char& ch : line)
+      if (ch == '\n' || ch == '\r') ch = ' ';
+    std::cerr << "gripperlab: error: " << line << "\n";
+    return code;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
   } catch (const InputError& e) {
-    std::cerr << "gripperlab: error: " << e.what() << "\n";
-    return 2;
+    return fail(kExitBadInput, e.what());
+  } catch (const IoError& e) {
+    return fail(kExitIoError, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    return fail(kExitIoError, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(kExitIoError, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(kExitIoError, e.what());
   }
   return exit_code;
 }

@@ -3,7 +3,7 @@
 
 namespace glab {
 
-// Parses and runs; returns the process exit status (0 success, 1 usage error, 2 bad input).
+// Parses and runs; returns the process exit status (runner/exit_codes.hpp). Never throws.
 int run_cli(int argc, char** argv);
 
 }  // namespace glab

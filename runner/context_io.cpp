@@ -12,7 +12,7 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/objects.hpp"
-#include "runner/yaml_map.hpp"
+#include "runner/detail/yaml_map.hpp"
 
 namespace glab {
 namespace {

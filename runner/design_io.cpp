@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
-#include "runner/yaml_map.hpp"
+#include "runner/detail/yaml_map.hpp"
 
 namespace glab {
 namespace {
@@ -106,6 +106,12 @@ FingerDesign load_design_file(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return parse_design_yaml(text.str(), path.string());
+}
+
+FingerDesign design_with_overrides(const std::string& file, const std::vector<std::string>& overrides) {
+  FingerDesign design = file.empty() ? FingerDesign{} : load_design_file(file);
+  for (const std::string& o : overrides) apply_override(design, o);
+  return design;
 }
 
 void apply_override(FingerDesign& design, const std::string& assignment) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "geometry/finger.hpp"
 
@@ -18,6 +19,10 @@ FingerDesign parse_design_yaml(const std::string& text, const std::string& sourc
 
 // "cut_angle=90" (degrees for angles). Throws InputError for an unknown name or a value that is not a number.
 void apply_override(FingerDesign& design, const std::string& assignment);
+
+// A design file's design (the default design when `file` is empty) with the overrides applied in order; not
+// validated, so that a caller can name what it comes from in the error.
+FingerDesign design_with_overrides(const std::string& file, const std::vector<std::string>& overrides);
 
 // A parameter's value in user units (degrees for angles), and setting one from user units.
 double user_value(const FingerDesign& design, const ParameterInfo& p);

@@ -7,13 +7,12 @@
 #include "geometry/finger.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
-#include "runner/yaml_map.hpp"
+#include "runner/detail/yaml_map.hpp"
 #include "sim/quality_indices.hpp"
 
 namespace glab {
 namespace {
 
-const std::set<std::string> kKinds = {"evaluate", "slice", "slice2d", "sweep", "optimize"};
 
 // A path in the file, relative to the file's folder.
 std::string resolve_path(const std::filesystem::path& source, const std::string& value) {
@@ -91,15 +90,15 @@ std::string Cell::label() const {
 
 std::size_t Cell::planned_evaluations() const {
   const StudyDef& s = *study;
-  if (s.kind == "slice") return static_cast<std::size_t>(s.first.steps);
-  if (s.kind == "slice2d") return static_cast<std::size_t>(s.first.steps) * static_cast<std::size_t>(s.second.steps);
-  if (s.kind == "optimize")
+  if (s.kind == StudyKind::slice) return static_cast<std::size_t>(s.first.steps);
+  if (s.kind == StudyKind::slice2d) return static_cast<std::size_t>(s.first.steps) * static_cast<std::size_t>(s.second.steps);
+  if (s.kind == StudyKind::optimize)
     return static_cast<std::size_t>(s.seed_designs) + static_cast<std::size_t>(s.starts * s.max_evaluations);
   return 1;
 }
 
 std::size_t Cell::planned_grasps() const {
-  if (study->kind == "sweep") {
+  if (study->kind == StudyKind::sweep) {
     std::size_t n = 1;
     for (const OffsetAxis& a : study->offsets) n *= offset_values(a).size();
     return n + 1;  // and the nominal grasp
@@ -189,9 +188,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     x.mould_opening = d.number("mould_opening", x.mould_opening, 0, 1, "0 <= mould_opening <= 1 m");
     // Validate now, so a bad design is an error of this file before anything runs.
     try {
-      FingerDesign fd = x.file.empty() ? FingerDesign{} : load_design_file(x.file);
-      for (const std::string& o : x.overrides) apply_override(fd, o);
-      validate(fd);
+      validate(design_with_overrides(x.file, x.overrides));
     } catch (const InputError& err) {
       throw InputError(yaml_at(source, item.first) + ": design '" + x.name + "': " + err.what());
     }
@@ -208,11 +205,13 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
                        "to", "steps", "param2", "from2", "to2", "steps2", "offsets", "params", "bounds",
                        "seed_designs", "starts", "max_evaluations", "xtol"});
     StudyDef st;
-    st.kind = s.text("kind", "");
-    if (!kKinds.count(st.kind))
-      throw InputError((s.has("kind") ? s.at("kind") : yaml_at(source, node)) + ": study kind '" + st.kind +
+    const std::string kind = s.text("kind", "");
+    const std::optional<StudyKind> parsed = study_kind_from_name(kind);
+    if (!parsed)
+      throw InputError((s.has("kind") ? s.at("kind") : yaml_at(source, node)) + ": study kind '" + kind +
                        "'; rule: one of evaluate, slice, slice2d, sweep, optimize");
-    st.name = s.has("name") ? key_name(s.get("name"), source) : st.kind;
+    st.kind = *parsed;
+    st.name = s.has("name") ? key_name(s.get("name"), source) : kind;
     if (const int n = names[st.name]++; n > 0) {
       st.name.push_back('-');
       st.name.append(std::to_string(n + 1));
@@ -234,19 +233,19 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
                                 opt_keys = {"params", "bounds", "seed_designs", "starts", "max_evaluations", "xtol"};
     auto forbid = [&](const std::set<std::string>& keys) {
       for (const auto& k : keys)
-        if (s.has(k)) throw InputError(s.at(k) + ": key '" + k + "' does not apply to a " + st.kind + " study");
+        if (s.has(k)) throw InputError(s.at(k) + ": key '" + k + "' does not apply to a " + kind + " study");
     };
-    if (st.kind != "slice" && st.kind != "slice2d") forbid(slice_keys);
-    if (st.kind != "slice2d") forbid(slice2_keys);
-    if (st.kind != "sweep") forbid(sweep_keys);
-    if (st.kind != "optimize") forbid(opt_keys);
-    if (st.kind == "slice" || st.kind == "slice2d") st.first = parse_axis(s, "");
-    if (st.kind == "slice2d") {
+    if (!is_slice(st.kind)) forbid(slice_keys);
+    if (st.kind != StudyKind::slice2d) forbid(slice2_keys);
+    if (st.kind != StudyKind::sweep) forbid(sweep_keys);
+    if (st.kind != StudyKind::optimize) forbid(opt_keys);
+    if (is_slice(st.kind)) st.first = parse_axis(s, "");
+    if (st.kind == StudyKind::slice2d) {
       st.second = parse_axis(s, "2");
       if (st.second.param == st.first.param)
         throw InputError(s.at("param2") + ": key 'param2': '" + st.second.param + "' is already 'param'");
     }
-    if (st.kind == "sweep") {
+    if (st.kind == StudyKind::sweep) {
       if (!s.has("offsets") || !s.get("offsets").IsMap() || s.get("offsets").size() == 0 ||
           s.get("offsets").size() > 2)
         throw InputError((s.has("offsets") ? s.at("offsets") : yaml_at(source, node)) +
@@ -265,7 +264,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
         st.offsets.push_back(a);
       }
     }
-    if (st.kind == "optimize") {
+    if (st.kind == StudyKind::optimize) {
       st.params = s.texts("params");
       if (st.params.empty()) st.params = {"cut_depth", "cut_angle", "cut_tilt"};
       for (const auto& p : st.params)
@@ -288,11 +287,11 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
       st.max_evaluations = static_cast<int>(s.integer("max_evaluations", 40, 1, 100000));
       st.xtol = s.number("xtol", 1e-3, 1e-12, 1, "0 < xtol <= 1 (normalised)");
     }
-    if (st.kind == "slice" || st.kind == "slice2d" || st.kind == "optimize")
+    if (varies_design(st.kind))
       for (const std::string& d : st.designs)
         for (const DesignDef& x : e.designs)
           if (x.name == d && x.molded)
-            throw InputError(s.at("kind") + ": a " + st.kind + " study varies the design, but design '" + d +
+            throw InputError(s.at("kind") + ": a " + kind + " study varies the design, but design '" + d +
                              "' is molded (its geometry is the object's imprint); rule: list only plain designs "
                              "in 'designs'");
     e.studies.push_back(st);

@@ -28,6 +28,8 @@
 // designs as written) is the cells' ordinal, which shards and reports use.
 #pragma once
 
+#include "report/study_kind.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -62,7 +64,8 @@ std::vector<double> axis_values(const StudyAxis& a);
 std::vector<double> offset_values(const OffsetAxis& a);
 
 struct StudyDef {
-  std::string name, kind;  // kind: evaluate, slice, slice2d, sweep, optimize
+  std::string name;
+  StudyKind kind = StudyKind::evaluate;
   std::vector<std::string> objects, tasks, designs;  // the names it runs over
   std::size_t grasps = 0;
   std::uint64_t seed = 0;

@@ -7,11 +7,18 @@ add_library(sim
   grasp_planner.cpp
   grasp_quality.cpp
   grasp_batch.cpp
+  parallel.cpp
   quality_indices.cpp
   evaluation.cpp
   reference_scene.cpp
   grasp_simulator.cpp
+  detail/contact_geometry.cpp
   detail/contact_forces.cpp
+  detail/gripper_forces.cpp
+  detail/grasp_system.cpp
+  detail/grasp_outcome.cpp
+  detail/kinematic_moves.cpp
+  detail/step_loop.cpp
   detail/semi_explicit_euler.cpp)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC geometry PRIVATE Qhull::qhull_r SimTKsimbody SimTKmath SimTKcommon Threads::Threads

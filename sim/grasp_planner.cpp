@@ -4,12 +4,12 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <thread>
 
 #include "geometry/collision.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/ray_caster.hpp"
 #include "geometry/shapes.hpp"
+#include "sim/parallel.hpp"
 #include "sim/random.hpp"
 
 namespace glab {
@@ -189,14 +189,7 @@ GraspPlan plan_grasps(const Scene& scene, const Gripper& gripper, const Task& ta
     while (targets.size() < goal && next_index < budget) {
       const std::size_t batch = std::min<std::size_t>(256 * static_cast<std::size_t>(threads), budget - next_index);
       std::vector<Attempt> results(batch);
-      auto work = [&](int worker) {
-        for (std::size_t k = static_cast<std::size_t>(worker); k < batch; k += static_cast<std::size_t>(threads))
-          results[k] = attempt(context, next_index + k);
-      };
-      std::vector<std::thread> pool;
-      for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
-      work(0);
-      for (auto& th : pool) th.join();
+      parallel_for(batch, threads, [&](std::size_t k) { results[k] = attempt(context, next_index + k); });
       for (std::size_t k = 0; k < batch && targets.size() < goal; ++k) {
         ++stats.tries;
         const Attempt& r = results[k];

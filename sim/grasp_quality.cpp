@@ -75,4 +75,24 @@ WrenchQuality grasp_wrench_quality(const std::vector<Eigen::Vector3d>& points,
   return q;
 }
 
+std::vector<std::size_t> farthest_point_sample(const std::vector<Eigen::Vector3d>& points, std::size_t most) {
+  std::vector<std::size_t> left(points.size()), chosen;
+  for (std::size_t i = 0; i < left.size(); ++i) left[i] = i;
+  while (!left.empty() && chosen.size() < most) {
+    std::size_t best = 0;
+    double best_d = -1;
+    for (std::size_t k = 0; k < left.size(); ++k) {
+      double d = chosen.empty() ? -static_cast<double>(k) : INFINITY;  // first: the first listed
+      for (std::size_t c : chosen) d = std::min(d, (points[left[k]] - points[c]).norm());
+      if (d > best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    chosen.push_back(left[best]);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return chosen;
+}
+
 }  // namespace glab

@@ -21,6 +21,12 @@ WrenchQuality grasp_wrench_quality(const std::vector<Eigen::Vector3d>& points,
                                    const std::vector<Eigen::Vector3d>& normals_in, const Eigen::Vector3d& centre_of_mass,
                                    double mu, double r, int cone_edges = 10);
 
+// The contacts a wrench hull is built from: a 6-D hull grows fast with its points, so each finger contributes at
+// most a few, spread over its contact patch. Up to `most` of `points`, by farthest-point sampling: the first, then
+// each time the one farthest from those chosen (the earlier listed on a tie). Indices into `points`, in the order
+// chosen.
+std::vector<std::size_t> farthest_point_sample(const std::vector<Eigen::Vector3d>& points, std::size_t most);
+
 // The wrenches above, for tests and plots.
 std::vector<Eigen::Matrix<double, 6, 1>> contact_wrenches(const std::vector<Eigen::Vector3d>& points,
                                                           const std::vector<Eigen::Vector3d>& normals_in,

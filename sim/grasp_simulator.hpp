@@ -4,8 +4,9 @@
 // gripper base moved by a prescribed motion along the planned path, and two fingers on sliders with joint stops at
 // [jawdist/2, jawdist/2 + stroke/2]. Each finger is driven by a position servo that follows a closing ramp and
 // saturates at the design's force, like an off-the-shelf electric gripper; a damper couples the two fingers' sideways
-// mode. Contact: sim/contact_types.hpp and sim/detail/contact_forces.hpp (the model: docs/physics.md). Integration:
-// semi-explicit Euler at a fixed step, with the friction anchors committed between steps.
+// mode. The pieces, in sim/detail/: the system (grasp_system), the gripper's force elements (gripper_forces), the
+// moves through free space (kinematic_moves), the step loop and its guards (step_loop), the outcome rules
+// (grasp_outcome), and the contact (contact_forces, the per-point law in contact_law; the model: docs/physics.md).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -84,6 +85,8 @@ struct GraspRecord {
   WrenchQuality wrench;  // of the final finger contacts, for successes (at most 3 spread points per finger)
 };
 
+struct GraspModel;
+
 // Built once per scene and gripper (signed distance fields and sample points), then used for many grasps.
 // simulate() builds its own Simbody system each call and only reads the shared data, so one instance serves many
 // threads at once.
@@ -96,8 +99,7 @@ class GraspSimulator {
 
  private:
   GraspRecord simulate_run(const Eigen::Isometry3d& X_WG) const;
-  struct Shared;
-  std::shared_ptr<const Shared> shared_;
+  std::shared_ptr<const GraspModel> model_;  // sim/detail/grasp_system.hpp
 };
 
 }  // namespace glab

@@ -16,6 +16,7 @@ endfunction()
 
 set(GRIPPERLAB_TEST_LIBS geometry)
 gripperlab_test(geometry_tests
+  geometry/content_hash_test.cpp
   geometry/mesh_test.cpp
   geometry/mass_properties_test.cpp
   geometry/shapes_test.cpp
@@ -40,12 +41,22 @@ gripperlab_test(sim_tests
   sim/grasp_simulator_test.cpp
   sim/grasp_quality_test.cpp
   sim/quality_indices_test.cpp
-  sim/evaluation_test.cpp)
+  sim/evaluation_test.cpp
+  sim/parallel_test.cpp)
 
 # Tests of sim's Simbody internals include Simbody themselves.
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
 gripperlab_test(sim_simbody_tests
-  sim/detail/semi_explicit_euler_test.cpp)
+  sim/detail/semi_explicit_euler_test.cpp
+  sim/detail/contact_law_test.cpp
+  sim/detail/gripper_forces_test.cpp
+  sim/detail/kinematic_moves_test.cpp
+  sim/detail/grasp_outcome_test.cpp)
+
+# The layering of the modules, from their sources' includes.
+set(GRIPPERLAB_TEST_LIBS "")
+gripperlab_test(layering_tests
+  deps/layering_test.cpp)
 
 # The project's Simbody build and its patches (deps/simbody), compared with LAPACK's own routines.
 find_package(LAPACK REQUIRED)
@@ -62,13 +73,15 @@ gripperlab_test(report_tests
 
 set(GRIPPERLAB_TEST_LIBS runner)
 gripperlab_test(runner_tests
-  runner/yaml_map_test.cpp
+  runner/detail/yaml_map_test.cpp
   runner/design_io_test.cpp
   runner/context_io_test.cpp
+  runner/context_test.cpp
   runner/optimizer_test.cpp
   runner/experiment_test.cpp
   runner/batch_test.cpp
   runner/cli_test.cpp
+  runner/exit_codes_test.cpp
   runner/kill_points_test.cpp)
 add_dependencies(runner_tests gripperlab)
 

@@ -1,4 +1,5 @@
-// Internal to runner: each subcommand registers its options and its action on the top-level app.
+// The CLI layer: each subcommand registers its options and its action on the top-level app. Library code never
+// includes these headers.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "geometry/finger.hpp"
 #include "geometry/mesh_repair.hpp"
 #include "geometry/scene.hpp"
+#include "runner/context.hpp"
 #include "sim/grasp_planner.hpp"
 
 namespace glab {
@@ -23,37 +25,17 @@ void add_evaluate_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_slice_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
-// run, export, merge, report, compare; `exit_code` receives run's status (1 when a cell failed).
+// run, export, merge, report, compare; `exit_code` receives run's status (runner/exit_codes.hpp).
 void add_run_commands(CLI::App& app, int& exit_code);
 
-// --design FILE and --set NAME=VALUE, shared by every command that takes a finger design.
-struct DesignArgs {
-  std::string file;
-  std::vector<std::string> overrides;
-};
-void add_design_options(CLI::App& cmd, DesignArgs& args);
-FingerDesign resolve_design(const DesignArgs& args);  // validated
+// --threads N (0: one per core), for every command that runs work in parallel.
+void add_threads_option(CLI::App& cmd, int& threads);
 
-// --object, --unit, --task, --scene, the design options, the nominal grasp and the molded baseline: a task context,
-// shared by every command that plans or simulates.
-struct ContextArgs {
-  std::string object, unit = "m", task = "all", scene = "auto";
-  DesignArgs design;
-  std::vector<double> grasp;  // nominal TCP in the object frame: x y z (m) roll pitch yaw (degrees)
-  bool molded = false;
-  double mould_opening = 0.002;  // m
-};
-struct LoadedContext {
-  std::string object_name;
-  Scene scene;
-  Task task;
-  Gripper gripper;  // with the molded fingers when asked
-  // The nominal grasp (TCP in the object frame): --grasp, or on the object's bounding-box centre, approaching along
-  // world +y and closing along world x.
-  Eigen::Isometry3d nominal_X_OG = Eigen::Isometry3d::Identity();
-};
-void add_context_options(CLI::App& cmd, ContextArgs& args);
-LoadedContext load_context(const ContextArgs& args);  // throws InputError
+// --design FILE and --set NAME=VALUE, for every command that takes a finger design.
+void add_design_options(CLI::App& cmd, DesignSpec& spec);
+// --object, --unit, --task, --scene, the design options, --grasp and --molded / --mould-opening: a task context, for
+// every command that plans or simulates.
+void add_context_options(CLI::App& cmd, ContextSpec& spec);
 
 // When the planner ran out of tries before `requested` filtered targets: one warning line on stderr saying how many it
 // found and why most candidates were rejected (plan and simulate).
@@ -63,7 +45,5 @@ void warn_if_plan_short(const PlanStats& s, std::size_t requested, const Gripper
 // path when it cannot be.
 std::ofstream open_output_file(const std::string& path);
 
-// Prints "warning: SOURCE: ..." lines for a repair report, on stderr.
-void print_mesh_warnings(const std::string& source, const RepairReport& report);
 
 }  // namespace glab

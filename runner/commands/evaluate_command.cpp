@@ -4,14 +4,18 @@
 #include <iostream>
 
 #include "geometry/errors.hpp"
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/commands/evaluation_options.hpp"
+#include "runner/detail/progress.hpp"
+#include "runner/detail/record_json.hpp"
+#include "sim/parallel.hpp"
 #include "runner/design_io.hpp"
 
 namespace glab {
 namespace {
 
 struct EvaluateArgs {
-  ContextArgs context;
+  ContextSpec context;
   EvaluationArgs evaluation;
   std::string out;
   bool json = false;

@@ -15,7 +15,7 @@ namespace glab {
 namespace {
 
 struct FingerArgs {
-  DesignArgs design;
+  DesignSpec design;
   std::string export_prefix;
   bool json = false;
   double volume_limit_cm3 = FeasibilityLimits{}.max_volume * 1e6;

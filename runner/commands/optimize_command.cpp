@@ -13,7 +13,11 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/mesh_io.hpp"
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/commands/evaluation_options.hpp"
+#include "runner/detail/progress.hpp"
+#include "runner/detail/record_json.hpp"
+#include "sim/parallel.hpp"
 #include "runner/design_io.hpp"
 #include "runner/optimizer.hpp"
 
@@ -21,7 +25,7 @@ namespace glab {
 namespace {
 
 struct OptimizeArgs {
-  ContextArgs context;
+  ContextSpec context;
   EvaluationArgs evaluation;
   std::string params = "cut_depth,cut_angle,cut_tilt";
   std::vector<std::string> bounds;  // NAME=LOW:HIGH in user units
@@ -62,7 +66,7 @@ void run(OptimizeArgs args) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   std::ofstream log(dir / "evaluations.jsonl");
-  if (!log) throw InputError((dir / "evaluations.jsonl").string() + ": cannot open for writing");
+  if (!log) throw IoError((dir / "evaluations.jsonl").string() + ": cannot open for writing");
 
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();

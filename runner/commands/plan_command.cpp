@@ -4,7 +4,6 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "geometry/errors.hpp"
 #include "geometry/mass_properties.hpp"
@@ -13,14 +12,15 @@
 #include "runner/commands/commands.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
-#include "runner/yaml_map.hpp"
+#include "runner/detail/yaml_map.hpp"
 #include "sim/grasp_planner.hpp"
+#include "sim/parallel.hpp"
 
 namespace glab {
 namespace {
 
 struct PlanArgs {
-  ContextArgs context;
+  ContextSpec context;
   std::string out;
   std::size_t targets = 100;
   std::uint64_t seed = 1;
@@ -43,7 +43,7 @@ nlohmann::json grasp_json(const Grasp& g) {
 
 }  // namespace
 
-void add_context_options(CLI::App& cmd, ContextArgs& args) {
+void add_context_options(CLI::App& cmd, ContextSpec& args) {
   cmd.add_option("--object", args.object, "Built-in object (rotorcap, cylinder, box, housing) or mesh file")
       ->required();
   cmd.add_option("--unit", args.unit, "Unit of a mesh file's coordinates: m, cm, mm, um, in")->capture_default_str();
@@ -59,44 +59,6 @@ void add_context_options(CLI::App& cmd, ContextArgs& args) {
       ->check(CLI::NonNegativeNumber);
 }
 
-LoadedContext load_context(const ContextArgs& args) {
-  LoadOptions mesh_options;
-  mesh_options.unit_scale = unit_scale_from_name(args.unit, "--unit");
-  const ResolvedObject obj = resolve_object(args.object, mesh_options);
-  print_mesh_warnings(obj.name, obj.report);
-  require_simulatable(obj);
-  SceneObject target;
-  target.name = obj.name;
-  target.mesh = std::make_shared<const TriangleMesh>(obj.mesh);
-  LoadedContext c;
-  c.object_name = obj.name;
-  c.scene = load_scene(args.scene, target, mesh_options);
-  c.task = load_task(args.task);
-  c.gripper.base = c.scene.gripper_base;
-  c.gripper.design = resolve_design(args.design);
-  if (args.grasp.empty()) {
-    Eigen::Matrix3d R_WG;
-    R_WG.col(0) = Eigen::Vector3d::UnitX();  // closing along world x
-    R_WG.col(2) = Eigen::Vector3d::UnitY();  // approaching along world +y
-    R_WG.col(1) = R_WG.col(2).cross(R_WG.col(0));
-    c.nominal_X_OG.linear() = c.scene.target.X_WO.linear().transpose() * R_WG;
-    c.nominal_X_OG.translation() = c.scene.target.mesh->bounding_box().center();
-  } else {
-    if (args.grasp.size() != 6) throw InputError("--grasp: expected 6 numbers: x y z (m) roll pitch yaw (degrees)");
-    c.nominal_X_OG = pose_from_xyz_rpy_degrees(args.grasp);
-  }
-  if (args.molded) {
-    if (args.mould_opening < c.gripper.design.min_opening() || args.mould_opening > c.gripper.design.max_opening())
-      throw InputError("--mould-opening " + std::to_string(args.mould_opening) + " m is outside the jaw range [" +
-                       std::to_string(c.gripper.design.min_opening()) + ", " +
-                       std::to_string(c.gripper.design.max_opening()) + "] m");
-    c.gripper.custom_fingers = std::make_shared<const CustomFingers>(
-        molded_fingers(c.gripper.design, *c.scene.target.mesh, c.nominal_X_OG, args.mould_opening));
-    c.gripper.design.name = "molded";
-  }
-  return c;
-}
-
 namespace {
 
 void run(const PlanArgs& args) {
@@ -109,7 +71,7 @@ void run(const PlanArgs& args) {
   PlannerSettings settings;
   settings.target_count = args.targets;
   settings.seed = args.seed;
-  settings.threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.threads = resolve_threads(args.threads);
   const auto start = std::chrono::steady_clock::now();
   const GraspPlan plan = plan_grasps(scene, gripper, task, settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -174,9 +136,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("-n,--targets", args->targets, "Filtered targets wanted")->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core); results do not depend on it")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 256));
+  add_threads_option(*cmd, args->threads);
   cmd->add_option("--out", args->out, "Write every filtered target and sample as JSON (object frame)");
   cmd->add_flag("--json", args->json, "Print the statistics as one JSON object");
   cmd->callback([args] { run(*args); });

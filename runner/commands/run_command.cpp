@@ -12,6 +12,7 @@
 #include "report/html_report.hpp"
 #include "runner/batch.hpp"
 #include "runner/commands/commands.hpp"
+#include "runner/exit_codes.hpp"
 
 namespace glab {
 namespace {
@@ -28,15 +29,6 @@ std::filesystem::path database_of(const std::string& db_or_dir) {
   return std::filesystem::is_directory(p) ? results_path(p) : p;
 }
 
-// The experiment a database holds (reports and merges name it when there is exactly one).
-std::string only_experiment(const ResultsDb& db) {
-  const auto names = db.experiments();
-  if (names.size() != 1)
-    throw InputError(db.path().string() + ": holds " + std::to_string(names.size()) +
-                     " experiments; rule: name one with --experiment");
-  return names.front();
-}
-
 int run(const RunArgs& args) {
   const Experiment e = load_experiment(args.experiment);
   BatchOptions o;
@@ -45,7 +37,7 @@ int run(const RunArgs& args) {
   std::tie(o.shard_index, o.shard_count) = parse_shard(args.shard);
   if (args.dry_run) {
     std::cout << describe_batch(e, o);
-    return 0;
+    return kExitOk;
   }
   const BatchSummary s = run_batch(e, o);
   std::printf("%s: %zu cells (shard %d/%d: %zu): %zu run, %zu already in the database, %zu failed; %zu evaluations "
@@ -58,7 +50,7 @@ int run(const RunArgs& args) {
     std::fprintf(stderr, "gripperlab: interrupted by %s after %zu of %zu cells; run it again to resume\n",
                  s.interrupted_by == SIGINT ? "SIGINT" : "SIGTERM", s.cells_done + s.cells_cached + s.cells_failed,
                  s.cells_in_shard);
-    return 128 + s.interrupted_by;  // 130 for SIGINT, 143 for SIGTERM, as a shell reports a process they ended
+    return s.interrupted_by == SIGINT ? kExitSigint : kExitSigterm;
   }
   if (!args.no_report) {
     const ResultsDb db(results_path(o.out), true);
@@ -66,7 +58,7 @@ int run(const RunArgs& args) {
     write_report(db, e.name, report);
     std::printf("report  %s\n", report.string().c_str());
   }
-  return s.cells_failed ? 1 : 0;
+  return s.cells_failed ? kExitCellFailed : kExitOk;
 }
 
 }  // namespace
@@ -148,7 +140,7 @@ void add_run_commands(CLI::App& app, int& exit_code) {
   rp->callback([report_db, report_out, report_experiment] {
     const std::filesystem::path path = database_of(*report_db);
     const ResultsDb db(path, true);
-    const std::string name = report_experiment->empty() ? only_experiment(db) : *report_experiment;
+    const std::string name = db.experiment_named(*report_experiment);
     const std::filesystem::path out = report_out->empty() ? path.parent_path() / "report.html" : std::filesystem::path(*report_out);
     write_report(db, name, out);
     std::printf("wrote %s\n", out.string().c_str());

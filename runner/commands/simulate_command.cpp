@@ -10,7 +10,11 @@
 #include <thread>
 
 #include "geometry/errors.hpp"
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/commands/evaluation_options.hpp"
+#include "runner/detail/progress.hpp"
+#include "runner/detail/record_json.hpp"
+#include "sim/parallel.hpp"
 #include "runner/design_io.hpp"
 #include "sim/grasp_batch.hpp"
 #include "sim/grasp_planner.hpp"
@@ -19,7 +23,7 @@ namespace glab {
 namespace {
 
 struct SimulateArgs {
-  ContextArgs context;
+  ContextSpec context;
   std::size_t grasps = 100;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -102,9 +106,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("-n,--grasps", args->grasps, "Filtered targets to simulate")->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   cmd->add_option("--seed", args->seed, "Random seed of the planner")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core); results do not depend on it")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 256));
+  add_threads_option(*cmd, args->threads);
   cmd->add_option("--out", args->out, "Write every grasp record as JSON");
   cmd->add_flag("--json", args->json, "Print the statistics as one JSON object");
   cmd->callback([args] { run(*args); });

@@ -7,7 +7,11 @@
 #include <iostream>
 
 #include "geometry/errors.hpp"
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/commands/evaluation_options.hpp"
+#include "runner/detail/progress.hpp"
+#include "runner/detail/record_json.hpp"
+#include "sim/parallel.hpp"
 #include "runner/design_io.hpp"
 #include "runner/experiment.hpp"
 
@@ -15,7 +19,7 @@ namespace glab {
 namespace {
 
 struct SliceArgs {
-  ContextArgs context;
+  ContextSpec context;
   EvaluationArgs evaluation;
   StudyAxis first{"", 0, 0, 11}, second{"", 0, 0, 11};
   std::string out = "out/slice.csv";

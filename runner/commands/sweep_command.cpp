@@ -1,4 +1,4 @@
-// gripperlab sweep: a design's success space under offsets of one nominal grasp (runner/sweep.hpp says how each
+// gripperlab sweep: a design's success space under offsets of one nominal grasp (runner/detail/sweep.hpp says how each
 // grasp is classified). The nominal grasp is the context's (--grasp; commands.hpp gives the default).
 // Writes a CSV (offsets in m and degrees, outcome, class) and prints the share of each class.
 #include <cstdio>
@@ -6,14 +6,18 @@
 #include <iostream>
 
 #include "geometry/errors.hpp"
-#include "runner/commands/evaluation_io.hpp"
-#include "runner/sweep.hpp"
+#include "runner/commands/commands.hpp"
+#include "runner/commands/evaluation_options.hpp"
+#include "runner/detail/progress.hpp"
+#include "runner/detail/record_json.hpp"
+#include "sim/parallel.hpp"
+#include "runner/detail/sweep.hpp"
 
 namespace glab {
 namespace {
 
 struct SweepArgs {
-  ContextArgs context;
+  ContextSpec context;
   int threads = 0;
   std::vector<std::string> axes;
   std::string out = "out/sweep.csv";
@@ -62,9 +66,7 @@ void add_sweep_command(CLI::App& app) {
   add_context_options(*cmd, args->context);
   cmd->add_option("--offset", args->axes, "AXIS:FROM:TO:STEP (axes x, y, z in m; roll, yaw in degrees); once or twice")
       ->required();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: one per core); results do not depend on it")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 256));
+  add_threads_option(*cmd, args->threads);
   cmd->add_option("--out", args->out, "CSV file")->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
   cmd->callback([args] { run(*args); });

@@ -23,14 +23,15 @@
 #include <vector>
 
 #include "sim/contact_types.hpp"
+#include "sim/detail/contact_geometry.hpp"
 
 namespace glab {
 
 class ContactForces : public SimTK::Force::Custom::Implementation {
  public:
   static constexpr int kTable = -1;  // body index for the table
-  // 0.3 mm: the fewest instructions on the rotorcap grasps (callgrind: 1.2% fewer than 0.6 mm; 0.2 and 0.4 mm in
-  // between); it only decides which skin points each evaluation visits, not the forces.
+  // Decides only which skin points each evaluation visits, never the forces; 0.3 mm visits the fewest on the
+  // rotorcap grasps (docs/performance.md).
   static constexpr double kActiveMargin = 0.3e-3;  // m
 
   // `skin`: candidate distance (m).
@@ -112,6 +113,17 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   // Forces at `state`: added to `body_forces` and/or listed in `samples` (either may be null).
   void evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                 std::vector<ContactSample>* samples) const;
+  struct SideMotion {
+    SimTK::Transform X_WB, X_BA;
+    SimTK::Vec3 v_rel0, w_rel;  // the relative velocity at p in B is v_rel0 + w_rel x p
+    SimTK::Vec3 com_A, com_B;   // in B
+    bool a_turns = false, b_turns = false;
+    Eigen::Matrix3d inverse_inertia_A_in_B = Eigen::Matrix3d::Zero();
+    const ContactGeometry* gb = nullptr;  // B's geometry; null for the table
+  };
+  SideMotion side_motion(const Side& side, bool at_commit) const;
+  void evaluate_side(int pair_index, const Pair& pair, const Side& side, double share, bool at_commit,
+                     SimTK::Vector_<SimTK::SpatialVec>* body_forces, std::vector<ContactSample>* samples) const;
   void refresh_skin(Side& side) { refresh_skin(side, relative_pose(side)); }  // at the loaded poses
   void refresh_skin(Side& side, const SimTK::Transform& X_BA);
   // Body poses (and velocities) read once per evaluation: each Simbody accessor is a state-cache lookup, too

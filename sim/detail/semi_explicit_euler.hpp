@@ -46,10 +46,8 @@ class SemiExplicitEulerStep {
   void find_mobilities(const SimTK::State& s);
   // Simbody's projectQ, with the integrator's options and no position constraints, normalizes the quaternions when
   // the RMS of their norm errors (the state's qErr) exceeds the tolerance, and otherwise leaves the state as it is.
-  // That rule is Simbody's, read off its behaviour: over 34,108 steps of 20 rotorcap grasps every one of the 578
-  // normalizations came at an RMS above the tolerance (lowest 1.00015e-4 for 1e-4) and no call below it changed a q
-  // (highest 0.99996e-4). Steps whose RMS is under kSkipFraction of the tolerance skip the call (its error checks
-  // cost 2% of a step); the margin covers rounding in the two RMS computations many times over.
+  // Steps whose RMS is under kSkipFraction of the tolerance skip the call and its error checks; the margin covers
+  // rounding in the two RMS computations many times over (a test compares whole grasps with the integrator's).
   static constexpr double kSkipFraction = 0.9;
   bool quaternions_within(const SimTK::State& s, double limit) const;
   void multiply_by_n(const SimTK::State& s, const double* u, double* qdot) const;

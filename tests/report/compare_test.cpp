@@ -30,7 +30,7 @@ void fill(ResultsDb& db, double s, double s_lo, double s_hi, double w, bool extr
   StoredCell c;
   c.key = "c1";
   c.experiment = "x";
-  c.kind = "slice";
+  c.kind = StudyKind::slice;
   c.study = "slice";
   c.object = "cyl";
   c.task = "side";

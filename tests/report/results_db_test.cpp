@@ -2,6 +2,7 @@
 #include "report/results_db.hpp"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <fstream>
 
@@ -32,7 +33,7 @@ StoredCell cell(const std::string& key, int ordinal) {
   c.key = key;
   c.experiment = "x";
   c.ordinal = ordinal;
-  c.kind = "evaluate";
+  c.kind = StudyKind::evaluate;
   c.study = "evaluate";
   c.object = "cyl";
   c.task = "side";
@@ -169,6 +170,31 @@ TEST(ResultsDb, AFileThatIsNotAResultsDatabaseIsAnErrorNamingIt) {
   EXPECT_NE(err.find("notes.sqlite"), std::string::npos) << err;
   EXPECT_NE(test::error_of([&] { ResultsDb db(dir / "missing.sqlite", true); }).find("no such results database"),
             std::string::npos);
+}
+
+TEST(ResultsDb, AnOlderSchemasDatabaseIsRecognisedNotMisread) {
+  // Schema 1 keyed its cache with a 64-bit FNV-1a hash: its keys can never match this version's, so reading it
+  // would recompute everything beside stale rows. It is refused, saying why.
+  const auto file = test::temp_dir() / "old.sqlite";
+  { ResultsDb db(file); }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version=1", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  const std::string err = test::error_of([&] { ResultsDb db(file); });
+  EXPECT_NE(err.find("old.sqlite: results database schema 1 (an older gripperlab's"), std::string::npos) << err;
+  EXPECT_NE(err.find("rule: this gripperlab reads schema 2"), std::string::npos) << err;
+}
+
+TEST(ResultsDb, MeshKeysAreTheContentHashOfTheMesh) {
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.faces = {{0, 1, 2}};
+  ResultsDb db(test::temp_dir() / "m.sqlite");
+  const std::string key = db.put_mesh(m);
+  EXPECT_EQ(key, mesh_hash(m).hex());
+  ASSERT_TRUE(db.mesh(key).has_value());
+  EXPECT_EQ(db.mesh(key)->vertices, m.vertices);
 }
 
 }  // namespace

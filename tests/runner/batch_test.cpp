@@ -11,35 +11,24 @@
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "../test_support.hpp"
 #include "geometry/mesh_io.hpp"
 #include "geometry/shapes.hpp"
 #include "report/results_db.hpp"
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/detail/record_json.hpp"
 
 namespace glab {
 namespace {
 
-// Every kind of study, small: 9 evaluations of 3 grasps, a 3-grasp sweep.
-const char* const kSmall = R"(name: small
-grasps: 3
-weights: S=1,W=1
-stress_limit: 25e6
-objects:
-  cyl: {object: cylinder}
-tasks:
-  side: {task: side}
-designs:
-  flat: {}
-  cut: {set: {cut_depth: 0.01, cut_angle: 90}}
-studies:
-  - {kind: evaluate}
-  - {kind: slice, designs: [cut], param: cut_depth, from: 0.005, to: 0.015, steps: 2}
-  - {kind: sweep, designs: [flat], offsets: {x: [-0.01, 0.01, 0.01]}}
-  - {kind: optimize, designs: [flat], params: [cut_depth, cut_angle], seed_designs: 2, max_evaluations: 3}
-)";
+// Every kind of study, small: 9 evaluations of 3 grasps, a 3-grasp sweep (tests/data/small.yaml, which the Slurm
+// test runs too).
+const std::string kSmall = [] {
+  std::ifstream in(GRIPPERLAB_SOURCE_DIR "/tests/data/small.yaml");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}();
 
 Experiment write_experiment(const std::filesystem::path& dir, const std::string& text) {
   const auto path = dir / "small.yaml";

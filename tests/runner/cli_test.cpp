@@ -16,6 +16,7 @@
 #include "geometry/mass_properties.hpp"
 #include "geometry/mesh_io.hpp"
 #include "geometry/shapes.hpp"
+#include "runner/exit_codes.hpp"
 
 namespace glab {
 namespace {
@@ -393,7 +394,7 @@ TEST(Cli, RunStoppedBySigtermOrSigintSaysSoAndResumes) {
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFEXITED(status)) << "signal " << sig;
-    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    EXPECT_EQ(WEXITSTATUS(status), sig == SIGTERM ? kExitSigterm : kExitSigint);
     std::ifstream in(err);
     const std::string said(std::istreambuf_iterator<char>(in), {});
     EXPECT_NE(said.find(sig == SIGTERM ? "interrupted by SIGTERM after" : "interrupted by SIGINT after"),

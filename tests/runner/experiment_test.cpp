@@ -21,7 +21,7 @@ tasks:
   side: {task: side}
 designs:
   flat: {}
-  cut: {set: {cut_depth: 0.01, cut_angle: 90}}
+  cut: {set: {cut_angle: 75, cut_depth: 0.012}}
 studies:
   - {kind: evaluate}
   - {kind: slice, objects: [cyl], tasks: [side], designs: [cut], param: cut_depth, from: 0, to: 0.02, steps: 5}
@@ -53,7 +53,7 @@ TEST(Experiment, MatrixExpandsToEveryCombinationInOrder) {
   EXPECT_EQ(cells[17].label(), "optimize/box/all/flat");
   EXPECT_EQ(cells[17].planned_evaluations(), 4u + 2 * 5);
   // Paths in the file are relative to its folder; names keep their order.
-  EXPECT_EQ(e.designs[1].overrides, (std::vector<std::string>{"cut_depth=0.01", "cut_angle=90"}));
+  EXPECT_EQ(e.designs[1].overrides, (std::vector<std::string>{"cut_angle=75", "cut_depth=0.012"}));
 }
 
 TEST(Experiment, ShippedExperimentsParse) {
@@ -90,7 +90,7 @@ TEST(Experiment, MalformedFilesNameTheFileLineKeyAndRule) {
       {with("param: cut_depth", "param: cut_dept"), {"test.yaml:15:", "unknown parameter 'cut_dept'", "cut_depth"}},
       {with("steps: 5", "steps: 5, offsets: {x: [0, 1, 1]}"), {"test.yaml:15:", "'offsets'", "does not apply"}},
       {with("{x: [-0.01, 0.01, 0.005]}", "{x: [0.01, -0.01, 0.005]}"), {"test.yaml:18:", "offset 'x'", "from <= to"}},
-      {with("cut_angle: 90}", "cut_angle: 200}"), {"test.yaml:12:", "design 'cut'", "cut_angle"}},
+      {with("cut_angle: 75,", "cut_angle: 200,"), {"test.yaml:12:", "design 'cut'", "cut_angle"}},
       {with("{object: box}", "{object: meshes/missing.stl}"), {"test.yaml:5:", "no such file", "missing.stl"}},
       {with("flat: {}", "flat: {molded: true}"), {"test.yaml:16:", "molded", "plain designs"}},
       {with("name: matrix", "name: two words"), {"test.yaml:1:", "name 'two words'", "rule:"}},

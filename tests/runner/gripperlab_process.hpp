@@ -17,13 +17,17 @@ struct CommandResult {
   std::string out, err;
 };
 
-inline CommandResult run_gripperlab(const std::string& args) {
+// `prefix` runs before the program on the shell's line: a tracer (strace ...) or the shell's limits.
+inline CommandResult run_gripperlab(const std::string& args, const std::string& prefix = "") {
   static int calls = 0;  // each run writes its output beside, not into, the test's own directory
   const auto dir = std::filesystem::temp_directory_path() /
                    ("gripperlab-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(++calls));
   std::filesystem::create_directories(dir);
-  const std::string cmd = std::string(GRIPPERLAB_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
+  std::string cmd = prefix;
+  cmd += " ";
+  cmd += GRIPPERLAB_EXE;
+  cmd += " " + args + " >" + (dir / "out").string();
+  cmd += " 2>" + (dir / "err").string();
   CommandResult r;
   const int raw = std::system(cmd.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -78,3 +78,20 @@ TEST(GraspQuality, InvariantToMovingTheWholeGraspAndGrowsWithFriction) {
 
 }  // namespace
 }  // namespace glab
+
+namespace glab {
+namespace {
+
+TEST(FarthestPointSample, TheFirstThenEachFarthestFromThoseChosen) {
+  const std::vector<Eigen::Vector3d> line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {10, 0, 0}};
+  // After 0 and 10, the point 3 is 3 from the nearest chosen, 2 is 2 and 1 is 1.
+  EXPECT_EQ(farthest_point_sample(line, 3), (std::vector<std::size_t>{0, 4, 3}));
+  EXPECT_EQ(farthest_point_sample(line, 9).size(), line.size());  // no more than there are
+  EXPECT_TRUE(farthest_point_sample({}, 3).empty());
+  // A tie goes to the earlier listed: +-1 about the first are both 1 away.
+  const std::vector<Eigen::Vector3d> tie = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}};
+  EXPECT_EQ(farthest_point_sample(tie, 2), (std::vector<std::size_t>{0, 1}));
+}
+
+}  // namespace
+}  // namespace glab

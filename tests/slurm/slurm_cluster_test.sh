@@ -67,23 +67,7 @@ for _ in $(seq 120); do
 done
 sinfo -h -o %T | grep -q idle || { echo "FAIL: the node did not come up"; cat "$tmp/ctld.log" "$tmp/d.log"; exit 1; }
 
-cat >"$tmp/small.yaml" <<'EXP'
-name: slurm-small
-grasps: 3
-weights: S=1,W=1
-stress_limit: 25e6
-objects:
-  cyl: {object: cylinder}
-tasks:
-  side: {task: side}
-designs:
-  flat: {}
-  cut: {set: {cut_depth: 0.01, cut_angle: 90}}
-studies:
-  - {kind: evaluate}
-  - {kind: slice, designs: [cut], param: cut_depth, from: 0.005, to: 0.015, steps: 2}
-  - {kind: sweep, designs: [flat], offsets: {x: [-0.01, 0.01, 0.01]}}
-EXP
+cp "$src/tests/data/small.yaml" "$tmp/small.yaml"  # the experiment tests/runner/batch_test.cpp runs
 read -r array merge < <(GRIPPERLAB="$exe" "$src/experiments/slurm/submit.sh" "$tmp/small.yaml" "$tmp/out" 3 --cpus-per-task=1)
 echo "submitted array $array and merge $merge"
 for _ in $(seq 600); do

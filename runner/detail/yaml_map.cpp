@@ -1,4 +1,4 @@
-#include "runner/yaml_map.hpp"
+#include "runner/detail/yaml_map.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 

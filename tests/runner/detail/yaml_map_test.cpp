@@ -1,6 +1,6 @@
-// runner/yaml_map.cpp: what every YAML loader (design, task, scene, experiment) refuses at the root, with the file
+// runner/detail/yaml_map.cpp: what every YAML loader (design, task, scene, experiment) refuses at the root, with the file
 // and line, before a key is read as text.
-#include "runner/yaml_map.hpp"
+#include "runner/detail/yaml_map.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "../test_support.hpp"
+#include "../../test_support.hpp"
 #include "geometry/errors.hpp"
 
 namespace glab {

@@ -1,14 +1,9 @@
-#include "runner/commands/evaluation_io.hpp"
+#include "runner/detail/record_json.hpp"
 
-#include <unistd.h>
-
-#include <algorithm>
 #include <cstdio>
-#include <thread>
 
 #include "geometry/errors.hpp"
 #include "runner/design_io.hpp"
-#include "runner/yaml_map.hpp"
 
 namespace glab {
 namespace {
@@ -26,77 +21,6 @@ nlohmann::json counts_json(const OutcomeCounts& c) {
 }
 
 }  // namespace
-
-void add_evaluation_options(CLI::App& cmd, EvaluationArgs& args, const std::string& default_weights) {
-  if (!default_weights.empty()) args.weights = default_weights;
-  cmd.add_option("-n,--grasps", args.grasps, "Filtered targets to simulate per evaluation")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
-  cmd.add_option("--seed", args.seed, "Random seed (planning, perturbations, bootstrap)")->capture_default_str();
-  cmd.add_option("--threads", args.threads, "Worker threads (0: one per core); results do not depend on it")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 256));
-  cmd.add_option("--weights", args.weights, "Weights of Q (eq. 15), e.g. S=0,R=0,A=1,C=0,W=1,zeta=0.01,V=0.01")
-      ->capture_default_str();
-  cmd.add_option("--stress-limit", args.stress_limit, "sigma_limit of the stress index zeta, Pa")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--volume-limit", args.volume_limit_cm3, "Vmax of the volume index V, cm^3 per finger")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--desired-pose", args.desired_pose,
-                 "Align to this pose instead of the ones found by RANSAC: the object in the gripper frame, "
-                 "x y z (m) roll pitch yaw (degrees)")
-      ->expected(6);
-  cmd.add_option("--desired-axis", args.desired_axis,
-                 "With --desired-pose: an axis in the gripper frame the object may turn about (x y z)")
-      ->expected(3);
-}
-
-int resolve_threads(int requested) {
-  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-EvaluationSettings evaluation_settings(const EvaluationArgs& args) {
-  EvaluationSettings s;
-  s.grasps = args.grasps;
-  s.seed = args.seed;
-  s.threads = resolve_threads(args.threads);
-  s.weights = parse_weights(args.weights, Weights{0, 0, 0, 0, 0, 0, 0});
-  s.limits.stress_limit = args.stress_limit;
-  s.limits.max_volume = args.volume_limit_cm3 * 1e-6;
-  if (!args.desired_axis.empty() && args.desired_pose.empty())
-    throw InputError("--desired-axis needs --desired-pose");
-  if (!args.desired_pose.empty()) {
-    const Eigen::Isometry3d X = pose_from_xyz_rpy_degrees(args.desired_pose);
-    s.alignment.desired_X_GO = X;
-    if (!args.desired_axis.empty()) {
-      const Eigen::Vector3d axis(args.desired_axis[0], args.desired_axis[1], args.desired_axis[2]);
-      if (!(axis.norm() > 0)) throw InputError("--desired-axis 0 0 0: the axis needs a direction");
-      s.alignment.desired_axis_G = axis.normalized();
-    }
-  }
-  return s;
-}
-
-Progress::Progress(std::string what)
-    : what_(std::move(what)), tty_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
-
-void Progress::operator()(std::size_t done, std::size_t total) {
-  if (!tty_) return;
-  const std::lock_guard<std::mutex> lock(mutex_);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double rate = static_cast<double>(done) / std::max(s, 1e-9);
-  std::fprintf(stderr, "\r%s %zu/%zu, %.1f/s, ETA %.0f s   ", what_.c_str(), done, total, rate,
-               static_cast<double>(total > done ? total - done : 0) / std::max(rate, 1e-9));
-  open_ = true;
-}
-
-void Progress::finish() {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  if (tty_ && open_) std::fprintf(stderr, "\n");
-  open_ = false;
-}
 
 nlohmann::json record_to_json(const GraspRecord& r) {
   nlohmann::json g = {{"outcome", outcome_name(r.outcome)},
@@ -263,6 +187,13 @@ std::string indices_summary(const Indices& x) {
   std::snprintf(buf, sizeof buf, "  V    %.3f  volume\n  zeta %.3f  stress\n  Q    %.4f\n", x.V, x.zeta, x.Q);
   out += buf;
   return out;
+}
+
+StoredGrasp stored_grasp(int round, int position, const GraspRecord& r, const nlohmann::json& extra) {
+  nlohmann::json j = record_to_json(r);
+  j.erase("wall_ms");
+  j.update(extra);
+  return {round, position, outcome_name(r.outcome), j, r.wall_ms};
 }
 
 }  // namespace glab

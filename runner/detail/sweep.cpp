@@ -1,4 +1,4 @@
-#include "runner/sweep.hpp"
+#include "runner/detail/sweep.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/commands/commands.hpp"
+#include "runner/context.hpp"
 #include "runner/experiment.hpp"
 #include "sim/grasp_simulator.hpp"
 

@@ -1,4 +1,4 @@
-#include "report/report_pictures.hpp"
+#include "report/detail/report_pictures.hpp"
 
 #include <deque>
 

@@ -1,0 +1,62 @@
+#include "runner/context.hpp"
+
+#include <iostream>
+
+#include "geometry/errors.hpp"
+#include "geometry/molded_finger.hpp"
+#include "geometry/objects.hpp"
+#include "runner/context_io.hpp"
+#include "runner/design_io.hpp"
+#include "runner/detail/yaml_map.hpp"
+
+namespace glab {
+
+FingerDesign resolve_design(const DesignSpec& args) {
+  FingerDesign design = design_with_overrides(args.file, args.overrides);
+  validate(design);
+  return design;
+}
+
+void print_mesh_warnings(const std::string& source, const RepairReport& report) {
+  for (const auto& w : report.warnings) std::cerr << "warning: " << source << ": " << w << "\n";
+}
+
+LoadedContext load_context(const ContextSpec& args) {
+  LoadOptions mesh_options;
+  mesh_options.unit_scale = unit_scale_from_name(args.unit, "--unit");
+  const ResolvedObject obj = resolve_object(args.object, mesh_options);
+  print_mesh_warnings(obj.name, obj.report);
+  require_simulatable(obj);
+  SceneObject target;
+  target.name = obj.name;
+  target.mesh = std::make_shared<const TriangleMesh>(obj.mesh);
+  LoadedContext c;
+  c.object_name = obj.name;
+  c.scene = load_scene(args.scene, target, mesh_options);
+  c.task = load_task(args.task);
+  c.gripper.base = c.scene.gripper_base;
+  c.gripper.design = resolve_design(args.design);
+  if (args.grasp.empty()) {
+    Eigen::Matrix3d R_WG;
+    R_WG.col(0) = Eigen::Vector3d::UnitX();  // closing along world x
+    R_WG.col(2) = Eigen::Vector3d::UnitY();  // approaching along world +y
+    R_WG.col(1) = R_WG.col(2).cross(R_WG.col(0));
+    c.nominal_X_OG.linear() = c.scene.target.X_WO.linear().transpose() * R_WG;
+    c.nominal_X_OG.translation() = c.scene.target.mesh->bounding_box().center();
+  } else {
+    if (args.grasp.size() != 6) throw InputError("--grasp: expected 6 numbers: x y z (m) roll pitch yaw (degrees)");
+    c.nominal_X_OG = pose_from_xyz_rpy_degrees(args.grasp);
+  }
+  if (args.molded) {
+    if (args.mould_opening < c.gripper.design.min_opening() || args.mould_opening > c.gripper.design.max_opening())
+      throw InputError("--mould-opening " + std::to_string(args.mould_opening) + " m is outside the jaw range [" +
+                       std::to_string(c.gripper.design.min_opening()) + ", " +
+                       std::to_string(c.gripper.design.max_opening()) + "] m");
+    c.gripper.custom_fingers = std::make_shared<const CustomFingers>(
+        molded_fingers(c.gripper.design, *c.scene.target.mesh, c.nominal_X_OG, args.mould_opening));
+    c.gripper.design.name = "molded";
+  }
+  return c;
+}
+
+}  // namespace glab

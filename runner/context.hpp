@@ -1,0 +1,44 @@
+// A task context as every job runs in it: the object, the scene around it, the task, the gripper with its design,
+// and the nominal grasp. The commands fill a ContextSpec from their options; an experiment's cells from its file.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "geometry/finger.hpp"
+#include "geometry/mesh_repair.hpp"
+#include "geometry/scene.hpp"
+
+namespace glab {
+
+// A design: a design file (empty: the default design) and NAME=VALUE overrides, in user units.
+struct DesignSpec {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+FingerDesign resolve_design(const DesignSpec& spec);  // validated; throws InputError
+
+struct ContextSpec {
+  std::string object, unit = "m", task = "all", scene = "auto";  // names or files, as the options take them
+  DesignSpec design;
+  std::vector<double> grasp;  // nominal TCP in the object frame: x y z (m) roll pitch yaw (degrees)
+  bool molded = false;
+  double mould_opening = 0.002;  // m
+};
+
+struct LoadedContext {
+  std::string object_name;
+  Scene scene;
+  Task task;
+  Gripper gripper;  // with the molded fingers when asked
+  // The nominal grasp (TCP in the object frame): `grasp`, or on the object's bounding-box centre, approaching along
+  // world +y and closing along world x.
+  Eigen::Isometry3d nominal_X_OG = Eigen::Isometry3d::Identity();
+};
+LoadedContext load_context(const ContextSpec& spec);  // throws InputError
+
+// Prints "warning: SOURCE: ..." lines for a repair report, on stderr.
+void print_mesh_warnings(const std::string& source, const RepairReport& report);
+
+}  // namespace glab

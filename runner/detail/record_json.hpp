@@ -1,0 +1,28 @@
+// Internal to runner: grasp records, indices and evaluations as JSON, the forms the CLI prints and the results
+// database stores, and their inverses for results read back.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "report/results_db.hpp"
+#include "sim/evaluation.hpp"
+
+namespace glab {
+
+nlohmann::json record_to_json(const GraspRecord& r);
+nlohmann::json indices_to_json(const Indices& x);
+// The indices, the set sizes, the outcome counts and the feasibility; with `records`, every grasp too.
+nlohmann::json evaluation_to_json(const Evaluation& e, bool records);
+// The inverses, for results read back from the database: the fields the indices are computed from (outcome, poses,
+// neighbour displacement, slip, wrench quality, end reason) and every scalar of the indices (not the pose models).
+GraspRecord record_from_json(const nlohmann::json& j);
+Indices indices_from_json(const nlohmann::json& j);
+// A few lines for people: each index with its interval.
+std::string indices_summary(const Indices& x);
+
+// A record as the database stores it: its JSON without the wall time (kept beside it, out of the results), with
+// `extra` fields (index, pose, class ...) merged in.
+StoredGrasp stored_grasp(int round, int position, const GraspRecord& r, const nlohmann::json& extra);
+
+}  // namespace glab

@@ -1,0 +1,116 @@
+#include "sim/detail/step_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/errors.hpp"
+
+namespace glab {
+std::string one_line(const char* text) {
+  std::string out;
+  for (const char* c = text; *c && out.size() < 300; ++c)
+    if (*c != '\n') out += *c;
+    else if (!out.empty() && out.back() != ' ') out += ' ';
+  return out;
+}
+
+StepLoop::StepLoop(GraspSystem& system, const ServoCommand& command, const SimTK::State& start)
+    : sys_(system),
+      command_(command),
+      set_(system.model.settings),
+      integrator_(system.system, set_.step),
+      direct_step_(system.system, integrator_) {
+  integrator_.setAllowInterpolation(false);  // sub-steps must be real steps, not interpolated states
+  restart(start);
+}
+
+void StepLoop::restart(const SimTK::State& s) {
+  integrator_.initialize(s);
+  // The integrator's first stepTo() after an initialization only reports the start of a continuous interval,
+  // without stepping: it is taken here, so that every step() advances.
+  if (set_.stepper == Stepper::simbody_integrator) {
+    const double t = integrator_.getState().getTime();
+    integrator_.stepTo(t);
+    GLAB_ASSERT(integrator_.getState().getTime() == t && integrator_.getNumStepsTaken() == 0);
+  }
+}
+
+bool StepLoop::stop_with(Outcome o, std::string why) {
+  stop_ = {o, std::move(why)};
+  return false;
+}
+
+bool StepLoop::step() {
+  // Sub-steps when the contact is stiffer than the step integrates well (omega h <= 1.2: semi-explicit Euler
+  // diverges at 2 undamped, and earlier with the contact's damping): conforming contact such as a molded finger's,
+  // or a light part squeezed far from its centre of mass. The rate is held, decaying over ~35 ms, after a stiff
+  // contact: one that chatters on and off would otherwise be re-entered at the full step at every impact.
+  stiffness_rate_ = std::max(sys_.contact->stiffness_rate(), 0.99 * stiffness_rate_);
+  const double omega_h = std::sqrt(stiffness_rate_) * set_.step;
+  const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h / 1.2)), 1, kMaxSubsteps);
+  const double t0 = now().getTime();
+  for (int k = 1; k <= substeps; ++k) {
+    const double t1 = k == substeps ? t0 + set_.step : t0 + set_.step * k / substeps;
+    try {
+      if (set_.stepper == Stepper::direct) direct_step_.step_to(t1);
+      else integrator_.stepTo(t1);
+      ++steps_;
+    } catch (const std::exception& e) {  // Simbody rejects a state gone wild (e.g. an inertia off its rules)
+      failed_at_ = t0;
+      return stop_with(Outcome::unstable, "the integrator failed: " + one_line(e.what()));
+    }
+    sys_.contact->commit(now());
+  }
+  return guards_pass();
+}
+
+bool StepLoop::guards_pass() {
+  const SimTK::Vector& q = now().getQ();
+  for (int i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i])) return stop_with(Outcome::unstable, "the state became non-finite");
+  // Nothing in a grasp moves at 100 m/s or spins at 100 rad/s (a dropped part reaches ~1.5 m/s): a body flung that
+  // fast was launched by a contact the step could not resolve.
+  const SimTK::Vector& u = now().getU();
+  for (int i = 0; i < u.size(); ++i)
+    if (!(std::abs(u[i]) < kMaxSpeed))
+      return stop_with(Outcome::unstable, "energy blow-up: a speed of " + std::to_string(std::abs(u[i])) +
+                                              " m/s or rad/s (the limit is 100)");
+  const ContactForces& contact = *sys_.contact;
+  const GraspPairs& pairs = sys_.pairs;
+  // Before the close only the gripper moves things: an object pressed deep into the table or an obstacle was driven
+  // there by the arm, which a real arm's force limit would stop. The same seen from the gripper: an object that
+  // cannot give way lets the arm's prescribed path drive the gripper into it.
+  if (now().getTime() < command_.close_start) {
+    for (int p : pairs.support)
+      if (contact.pair_depth(p) > set_.press_limit)
+        return stop_with(Outcome::collision, "the gripper pressed an object into the table or an obstacle");
+    for (int p : pairs.gripper_free)
+      if (contact.pair_depth(p) > set_.jam_limit)
+        return stop_with(Outcome::collision, "the gripper pressed into an object that could not give way");
+  }
+  if (contact.max_penetration() > set_.unstable_penetration) {
+    // An object falling out of the hand lands hard on the (soft) table: that is a drop, not an instability.
+    if (command_.close_start < now().getTime() && contact.deepest_pair() == pairs.target_table)
+      return stop_with(Outcome::dropped, "the object fell onto the table");
+    return stop_with(Outcome::unstable, "penetration beyond " + std::to_string(set_.unstable_penetration * 1e3) +
+                                            " mm (pair " + std::to_string(contact.deepest_pair()) + ")");
+  }
+  for (int p : pairs.gripper_fixed)
+    if (contact.pair_touching(p))
+      return stop_with(Outcome::collision, "the gripper touched the table or a fixed obstacle");
+  return true;
+}
+
+void StepLoop::begin_phase(std::size_t next) {
+  phase_steps_[phase_] = steps_ - phase_began_;
+  phase_began_ = steps_;
+  phase_ = next;
+}
+
+std::array<std::size_t, 4> StepLoop::phase_steps() const {
+  std::array<std::size_t, 4> out = phase_steps_;
+  out[phase_] = steps_ - phase_began_;
+  return out;
+}
+
+}  // namespace glab

@@ -1,0 +1,117 @@
+// Every exit code of runner/exit_codes.hpp, each caused the way a user meets it, with its one line on stderr. The
+// I/O error and the failed cell are made by strace's fault injection (a full disk at a database write; a read error
+// on an input file once the cell reads it); those two skip without strace.
+#include "runner/exit_codes.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "../test_support.hpp"
+#include "gripperlab_process.hpp"
+
+namespace glab {
+namespace {
+
+template <typename... Parts>
+std::string cat(const Parts&... parts) {  // GCC 12 warns falsely (-Wrestrict) on chains of std::string +
+  std::ostringstream s;
+  (s << ... << parts);
+  return s.str();
+}
+
+std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+bool have_strace() { return std::system("strace -V >/dev/null 2>&1") == 0; }
+
+// A one-cell experiment whose task is a file, so that the cell reads it when it runs.
+std::string tiny_experiment(const std::filesystem::path& dir) {
+  std::ofstream(dir / "t.yaml") << "interference_limit: 0.05\n";
+  std::ofstream(dir / "e.yaml") << "name: tiny\ngrasps: 2\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                                   "tasks: {side: {task: t.yaml}}\ndesigns: {flat: {}}\n"
+                                   "studies: [{kind: evaluate}]\n";
+  return (dir / "e.yaml").string();
+}
+
+TEST(ExitCodes, OkUsageAndBadInput) {
+  EXPECT_EQ(run_gripperlab("finger").status, kExitOk);
+  EXPECT_EQ(run_gripperlab("finger --help").status, kExitOk);
+  for (const char* usage : {"", "finger --bogus", "frobnicate", "simulate"}) {  // `simulate` lacks --object
+    const CommandResult r = run_gripperlab(usage);
+    EXPECT_EQ(r.status, kExitUsage) << usage << ": " << r.err;
+  }
+  const CommandResult bad = run_gripperlab("mesh-info /nonexistent/part.stl");
+  EXPECT_EQ(bad.status, kExitBadInput);
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+}
+
+TEST(ExitCodes, AFolderThatCannotBeMadeIsAnIoError) {
+  const auto dir = test::temp_dir();
+  const std::string exp = tiny_experiment(dir);
+  std::ofstream(dir / "plain-file") << "x";
+  const CommandResult r = run_gripperlab(cat("run ", exp, " --out ", (dir / "plain-file" / "out").string()));
+  EXPECT_EQ(r.status, kExitIoError) << r.err;
+  EXPECT_NE(r.err.find("plain-file/out: cannot create the output folder"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  const CommandResult stl = run_gripperlab(cat("finger --export ", (dir / "plain-file" / "f").string()));
+  EXPECT_EQ(stl.status, kExitIoError) << stl.err;
+}
+
+// A full disk at a database write, half-way through: exit 4 naming the database, and what was committed is kept, so
+// the next run resumes to the results of one never stopped.
+TEST(ExitCodes, ADiskFullAtADatabaseWriteIsAnIoErrorAndLosesNothing) {
+  if (!have_strace()) GTEST_SKIP() << "strace is not installed";
+  const auto dir = test::temp_dir();
+  const std::string exp = tiny_experiment(dir);
+  const auto reference = dir / "reference";
+  ASSERT_EQ(run_gripperlab(cat("run ", exp, " --no-report --out ", reference.string())).status, kExitOk);
+  const std::string expected = run_gripperlab(cat("export ", reference.string(), " --digest")).out;
+  const auto out = dir / "full";
+  const std::string args = cat("run ", exp, " --no-report --out ", out.string());
+  const CommandResult full =
+      run_gripperlab(args, "strace -f -o /dev/null -e trace=pwrite64 -e inject=pwrite64:error=ENOSPC:when=12");
+  EXPECT_EQ(full.status, kExitIoError) << full.err;
+  EXPECT_NE(full.err.find("results.sqlite: "), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find("full"), std::string::npos) << full.err;  // SQLite's "database or disk is full"
+  EXPECT_EQ(lines(full.err), 1u) << full.err;
+  ASSERT_EQ(run_gripperlab(args).status, kExitOk);
+  EXPECT_EQ(run_gripperlab(cat("export ", out.string(), " --digest")).out, expected);
+}
+
+// A cell that fails while it runs (its task file cannot be read any more): the batch goes on, prints the cell's
+// error, keeps what it made, and exits 3.
+TEST(ExitCodes, ACellThatFailsIsExitThreeAndTheBatchGoesOn) {
+  if (!have_strace()) GTEST_SKIP() << "strace is not installed";
+  const auto dir = test::temp_dir();
+  const std::string exp = tiny_experiment(dir);
+  const std::string task = (dir / "t.yaml").string();
+  // The opens of the task file before any cell runs: those of a dry run, which checks the same inputs.
+  const auto trace = dir / "trace";
+  ASSERT_EQ(std::system(cat("strace -f -o ", trace.string(), " -e trace=openat -P ", task, " ", GRIPPERLAB_EXE,
+                            " run ", exp, " --dry-run >/dev/null 2>&1")
+                            .c_str()),
+            0);
+  std::ifstream in(trace);
+  int opens = 0;
+  for (std::string line; std::getline(in, line);) opens += line.find("openat(") != std::string::npos;
+  ASSERT_GT(opens, 0);
+  const CommandResult r = run_gripperlab(cat("run ", exp, " --out ", (dir / "out").string()),
+                                         cat("strace -f -o /dev/null -P ", task,
+                                             " -e trace=openat -e inject=openat:error=EIO:when=", opens + 1, "+"));
+  EXPECT_EQ(r.status, kExitCellFailed) << r.err;
+  EXPECT_NE(r.err.find("gripperlab: error: cell "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("t.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("1 failed"), std::string::npos) << r.out;
+}
+
+TEST(ExitCodes, InterruptedRunsExitAsAShellReportsTheSignal) {
+  // The signal's own run is tested in cli_test.cpp (RunStoppedBySigtermOrSigintSaysSoAndResumes); here the codes.
+  EXPECT_EQ(kExitSigint, 128 + SIGINT);
+  EXPECT_EQ(kExitSigterm, 128 + SIGTERM);
+}
+
+}  // namespace
+}  // namespace glab
