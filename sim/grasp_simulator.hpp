@@ -25,7 +25,7 @@ enum class Outcome { success, missed, dropped, slipped, collision, interference,
 const char* outcome_name(Outcome o);
 
 // How a step is taken. Both are Simbody's semi-explicit Euler and give the same states to the bit; `direct` does
-// the step's arithmetic through Simbody's public calls without the integrator's bookkeeping (a grasp 7-13 % faster;
+// the step's arithmetic through Simbody's public calls without the integrator's bookkeeping (the default;
 // sim/detail/semi_explicit_euler.hpp), `simbody_integrator` calls SemiExplicitEulerIntegrator::stepTo.
 enum class Stepper { direct, simbody_integrator };
 

@@ -148,7 +148,7 @@ GraspRecord record_from_json(const nlohmann::json& j) {
   r.wrench.volume = j.at("wrench_volume");
   r.sim_time = j.at("sim_time_s");
   r.steps = j.at("steps");
-  if (j.contains("phase_steps")) {  // records cached before it was recorded lack it (a diagnostic, not a result)
+  if (j.contains("phase_steps")) {  // a diagnostic, not a result: a record without it reads as zero steps a phase
     const auto& ps = j.at("phase_steps");
     r.phase_steps = {ps.at("approach"), ps.at("close"), ps.at("lift"), ps.at("hold")};
   }

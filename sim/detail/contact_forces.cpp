@@ -303,9 +303,7 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
     pair.touching = true;
     pair.depth = std::max(pair.depth, depth);
     const SimTK::Vec3 v_rel = k.v_rel0 + SimTK::cross(k.w_rel, p);
-    SimTK::Vec3 anchor;
-    if (s.stuck[i]) anchor = to_simtk(s.anchor[i]);
-    const PointContact c = point_contact(m, w, depth, p, n, v_rel, s.stuck[i] ? &anchor : nullptr);
+    const PointContact c = point_contact(m, w, depth, p, n, v_rel, s.stuck[i] ? to_simtk(s.anchor[i]) : p);
     const double k_n = c.normal_stiffness;
     body_stiffness_[static_cast<std::size_t>(s.from)] += k_n;
     if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;

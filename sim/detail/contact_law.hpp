@@ -7,7 +7,7 @@
 //   bristle         f_t = -k_t w s - c_t w v_t,  s the tangential stretch from the anchor, v_t the tangential speed
 //   Coulomb cap     |f_t| <= mu f_n; past it f_t is scaled onto the cap and the anchor slides along s until the
 //                   spring alone carries the cap, |s| = mu f_n / (k_t w).
-// A point without an anchor (it just touched) anchors where it is. Everything is in the other body's frame.
+// A point that just touched anchors where it is (anchor = p). Everything is in the other body's frame.
 #pragma once
 
 #include <Simbody.h>
@@ -23,15 +23,15 @@ struct PointContact {
   double normal_stiffness = 0; // k_n
 };
 
-// `anchor`: null when the point has none yet. Forced inline: it runs once per touching point and force evaluation.
+// Forced inline: it runs once per touching point and force evaluation.
 [[gnu::always_inline]] inline PointContact point_contact(const ContactMaterial& m, double w, double depth,
                                                          const SimTK::Vec3& p, const SimTK::Vec3& n,
-                                                         const SimTK::Vec3& v_rel, const SimTK::Vec3* anchor) {
+                                                         const SimTK::Vec3& v_rel, const SimTK::Vec3& anchor) {
   PointContact out;
   const double v_n = SimTK::dot(v_rel, n);
   out.normal_force = m.stiffness * w * depth * (1 + depth / m.stiffening) * std::max(0.0, 1 - m.dissipation * v_n);
   out.normal_stiffness = m.stiffness * w * (1 + 2 * depth / m.stiffening);
-  const SimTK::Vec3 q = anchor ? *anchor : p;
+  const SimTK::Vec3& q = anchor;
   SimTK::Vec3 stretch = p - q;
   stretch -= SimTK::dot(stretch, n) * n;
   const SimTK::Vec3 v_t = v_rel - v_n * n;
