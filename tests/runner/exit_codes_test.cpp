@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 
 #include "../test_support.hpp"
 #include "gripperlab_process.hpp"
@@ -16,16 +15,7 @@
 namespace glab {
 namespace {
 
-template <typename... Parts>
-std::string cat(const Parts&... parts) {  // GCC 12 warns falsely (-Wrestrict) on chains of std::string +
-  std::ostringstream s;
-  (s << ... << parts);
-  return s.str();
-}
-
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
-
-bool have_strace() { return std::system("strace -V >/dev/null 2>&1") == 0; }
 
 // A one-cell experiment whose task is a file, so that the cell reads it when it runs.
 std::string tiny_experiment(const std::filesystem::path& dir) {

@@ -8,9 +8,21 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 namespace glab {
+
+// Strings joined through a stream: GCC 12 warns falsely (-Wrestrict) on chains of std::string +.
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
+  std::ostringstream s;
+  (s << ... << parts);
+  return s.str();
+}
+
+// Whether strace runs here (the kill points and the fault injection need it).
+inline bool have_strace() { return std::system("strace -V >/dev/null 2>&1") == 0; }
 
 struct CommandResult {
   int status = -1;

@@ -28,13 +28,6 @@ studies:
   - {kind: optimize, designs: [cut], params: [cut_depth], seed_designs: 1, max_evaluations: 2}
 )";
 
-// Strings joined through a stream: GCC 12 warns falsely (-Wrestrict) on chains of std::string +.
-template <typename... Parts>
-std::string cat(const Parts&... parts) {
-  std::ostringstream s;
-  (s << ... << parts);
-  return s.str();
-}
 
 // The kill points tried of `total` writes: every one of the first `all_up_to` (the database's creation and first
 // records), then every `stride`-th, and the last.
@@ -74,7 +67,7 @@ std::string digest_of(const std::filesystem::path& out) {
 class KillPoints : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("strace -V >/dev/null 2>&1") != 0) GTEST_SKIP() << "strace is not installed";
+    if (!have_strace()) GTEST_SKIP() << "strace is not installed";
 #ifdef __SANITIZE_ADDRESS__
     GTEST_SKIP() << "run in the Release pass";
 #endif
