@@ -15,6 +15,10 @@
 namespace glab {
 namespace {
 
+// strace with its arguments, for a shell's line. LeakSanitizer cannot run under ptrace, so the sanitizer build's
+// leak check is off for the traced process (ASan's and UBSan's checks stay on).
+std::string strace(const std::string& args) { return "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" strace " + args; }
+
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
 // A one-cell experiment whose task is a file, so that the cell reads it when it runs.
@@ -62,7 +66,7 @@ TEST(ExitCodes, ADiskFullAtADatabaseWriteIsAnIoErrorAndLosesNothing) {
   const auto out = dir / "full";
   const std::string args = cat("run ", exp, " --no-report --out ", out.string());
   const CommandResult full =
-      run_gripperlab(args, "strace -f -o /dev/null -e trace=pwrite64 -e inject=pwrite64:error=ENOSPC:when=12");
+      run_gripperlab(args, strace("-f -o /dev/null -e trace=pwrite64 -e inject=pwrite64:error=ENOSPC:when=12"));
   EXPECT_EQ(full.status, kExitIoError) << full.err;
   EXPECT_NE(full.err.find("results.sqlite: "), std::string::npos) << full.err;
   EXPECT_NE(full.err.find("full"), std::string::npos) << full.err;  // SQLite's "database or disk is full"
@@ -80,7 +84,7 @@ TEST(ExitCodes, ACellThatFailsIsExitThreeAndTheBatchGoesOn) {
   const std::string task = (dir / "t.yaml").string();
   // The opens of the task file before any cell runs: those of a dry run, which checks the same inputs.
   const auto trace = dir / "trace";
-  ASSERT_EQ(std::system(cat("strace -f -o ", trace.string(), " -e trace=openat -P ", task, " ", GRIPPERLAB_EXE,
+  ASSERT_EQ(std::system(cat(strace(""), "-f -o ", trace.string(), " -e trace=openat -P ", task, " ", GRIPPERLAB_EXE,
                             " run ", exp, " --dry-run >/dev/null 2>&1")
                             .c_str()),
             0);
@@ -89,8 +93,8 @@ TEST(ExitCodes, ACellThatFailsIsExitThreeAndTheBatchGoesOn) {
   for (std::string line; std::getline(in, line);) opens += line.find("openat(") != std::string::npos;
   ASSERT_GT(opens, 0);
   const CommandResult r = run_gripperlab(cat("run ", exp, " --out ", (dir / "out").string()),
-                                         cat("strace -f -o /dev/null -P ", task,
-                                             " -e trace=openat -e inject=openat:error=EIO:when=", opens + 1, "+"));
+                                         strace(cat("-f -o /dev/null -P ", task,
+                                                    " -e trace=openat -e inject=openat:error=EIO:when=", opens + 1, "+")));
   EXPECT_EQ(r.status, kExitCellFailed) << r.err;
   EXPECT_NE(r.err.find("gripperlab: error: cell "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("t.yaml"), std::string::npos) << r.err;
