@@ -110,7 +110,17 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
             << p.y << ", " << p.z << "); rule: every coordinate must be a finite number";
         throw InputError(msg.str());
       }
-      mesh.vertices.push_back(q * options.unit_scale);
+      const Eigen::Vector3d scaled = q * options.unit_scale;
+      // Far beyond any part, and within what the ray caster traces (Embree works in floats and refuses rays from
+      // beyond 1.8e18).
+      constexpr double kMaxCoordinate = 1e9;  // m
+      if (!(scaled.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+        std::ostringstream msg;
+        msg << name << ": vertex " << (offset + static_cast<int>(v)) << " lies at (" << scaled.x() << ", "
+            << scaled.y() << ", " << scaled.z() << ") m; rule: every coordinate within 1e9 m (check --unit)";
+        throw InputError(msg.str());
+      }
+      mesh.vertices.push_back(scaled);
     }
     // Points and lines are dropped; a polygon becomes a fan about its first corner (CAD exports' polygons are convex).
     for (unsigned f = 0; f < part->mNumFaces; ++f) {

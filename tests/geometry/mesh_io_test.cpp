@@ -203,3 +203,21 @@ TEST(MeshIo, PaperPumpSimpleIsClosedByHoleFilling) {
 
 }  // namespace
 }  // namespace glab
+
+namespace glab {
+namespace {
+
+// A coordinate past 1e9 m is refused: no part is that large, and the ray caster (Embree, in floats) cannot trace
+// from there (a fuzzed STL with 4.9e32 m coordinates aborted inside it).
+TEST(MeshIo, ACoordinateFarBeyondAnyPartIsRefused) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "far.stl") << "solid far\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                    "vertex 0 4.9e32 0\nendloop\nendfacet\nendsolid far\n";
+  const std::string err = test::error_of([&] { load_mesh_file(dir / "far.stl"); });
+  EXPECT_NE(err.find("far.stl: vertex 2 lies at (0, 4.9e+32, 0) m; rule: every coordinate within 1e9 m"),
+            std::string::npos)
+      << err;
+}
+
+}  // namespace
+}  // namespace glab
