@@ -31,7 +31,8 @@ Index flatten(const ResultsDb& db, const std::string& experiment) {
       const auto e = db.evaluation(ce.evaluation);
       if (!e) continue;
       json label = ce.label;
-      for (const char* k : {"Q", "valid", "accepted", "x", "invalid_reason", "repeat_of", "phase"}) label.erase(k);
+      for (const char* k : {"Q", "Q_low", "Q_high", "valid", "accepted", "x", "invalid_reason", "repeat_of", "phase"})
+        label.erase(k);
       Flat flat;
       if (e->kind == "sweep") {
         for (const auto& [k, v] : e->indices["classes"].items()) flat["share " + k] = {v["share"].get<double>(), 0, 0, false};

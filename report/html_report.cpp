@@ -277,23 +277,40 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
 
 std::string optimize_section(const CellData& c, Pictures& pictures) {
   LineChart chart;
-  chart.title = "Optimisation: " + c.cell.object + ", " + c.cell.task + ", from " + c.cell.design;
+  const json& study = c.cell.definition["study"];
+  const std::string method = study.value("method", "nelder-mead");
+  chart.title = "Optimisation (" + method + "): " + c.cell.object + ", " + c.cell.task + ", from " + c.cell.design;
   chart.x_label = "evaluation";
   chart.y_label = "Q";
   chart.y_max = NAN;
-  Series q{"Q", "#3b7dd8", {}, {}, {}, {}}, best{"best so far", "#000000", {}, {}, {}, {}};
+  // Evaluations with fewer grasps (successive halving's early rounds, coarse stages) are drawn apart: their Q is
+  // noisier, and the best is taken over the full count only.
+  const std::size_t full = study.value("grasps", std::size_t{0});
+  Series q{"Q with its interval", "#3b7dd8", {}, {}, {}, {}}, coarse{"Q with fewer grasps", "#9a9a9a", {}, {}, {}, {}},
+      best{"best so far (full count)", "#000000", {}, {}, {}, {}};
+  Series infeasible{"infeasible (broke a floor; Q 0)", "#d43c33", {}, {}, {}, {}};
   double b = 0;
+  int last = -1;
   for (const CellEvaluation& l : c.links) {
+    if (l.label.value("number", 0) == last) continue;  // a family's other members of the same evaluation
+    last = l.label.value("number", 0);
     const double v = l.label.value("Q", 0.0);
+    const bool reduced = l.label.value("grasps", full) < full;
+    Series& s = l.label.contains("infeasible") ? infeasible : reduced ? coarse : q;
+    s.x.push_back(l.label.value("number", 0));
+    s.y.push_back(v);
+    s.low.push_back(l.label.value("Q_low", v));
+    s.high.push_back(l.label.value("Q_high", v));
+    if (reduced) continue;
     b = std::max(b, v);
-    q.x.push_back(l.label.value("number", 0));
-    q.y.push_back(v);
     best.x.push_back(l.label.value("number", 0));
     best.y.push_back(b);
   }
   chart.series = {q, best};
+  if (!coarse.x.empty()) chart.series.insert(chart.series.begin(), coarse);
+  if (!infeasible.x.empty()) chart.series.push_back(infeasible);
   const json& r = c.cell.result;
-  std::string out = "<div class=grid>" + figure(svg_line_chart(chart), "Q of every evaluation (seeds first) and the best so far.");
+  std::string out = "<div class=grid>" + figure(svg_line_chart(chart), "Q of every evaluation (seeds first) with its interval (Q at the indices' interval ends), and the best so far.");
   for (const char* which : {"start", "best"}) {
     const json& t = r[which];
     std::string params;
@@ -303,9 +320,72 @@ std::string optimize_section(const CellData& c, Pictures& pictures) {
     }
     out += figure(img(pictures.fingers(r.value(std::string(which) + "_fingers", json())), which),
                   std::string(which == std::string("start") ? "Before" : "After") + " (evaluation " +
-                      std::to_string(t["number"].get<int>()) + "): " + html_escape(params) + "Q " + fixed(t["Q"], 4));
+                      std::to_string(t["number"].get<int>()) + "): " + html_escape(params) + "Q " + fixed(t["Q"], 4) +
+                      (t.contains("Q_low") ? " [" + fixed(t["Q_low"], 4) + ", " + fixed(t["Q_high"], 4) + "]" : ""));
   }
   return out + "</div>";
+}
+
+// A family's result: per member, the family design's indices beside the member's optimum found alone (a single-cell
+// optimize study of the same object and task in this experiment), as radars and a table: what the compromise costs.
+std::string family_section(const CellData& c, const std::vector<CellData>& cells, Pictures& pictures) {
+  const json& r = c.cell.result;
+  std::string names, rows, figs;
+  for (const json& m : r["members"]) names += (names.empty() ? "" : ", ") + m["name"].get<std::string>();
+  for (const json& m : r["members"]) {
+    const std::string name = m["name"];
+    const json* alone = nullptr;  // the best single-cell optimum of this member, with its indices
+    std::string alone_study;
+    for (const CellData& o : cells) {
+      if (o.cell.kind != StudyKind::optimize || o.cell.result.value("family", false) ||
+          o.cell.object + "/" + o.cell.task != name)
+        continue;
+      for (std::size_t i = 0; i < o.links.size(); ++i)
+        if (o.links[i].label.value("number", -1) == o.cell.result["best"].value("number", -2) &&
+            (!alone || o.evaluations[i].indices["Q"].get<double>() > (*alone)["Q"].get<double>())) {
+          alone = &o.evaluations[i].indices;
+          alone_study = o.cell.study;
+        }
+    }
+    const json& fam = m["best"];
+    RadarChart chart;
+    chart.title = name;
+    for (const char* k : kIndexNames) chart.axes.push_back(std::string(k) == "zeta" ? "ζ" : k);
+    Series f{"family design", kPalette[1], {}, {}, {}, {}}, a{"optimised alone", kPalette[0], {}, {}, {}, {}};
+    for (const char* k : kIndexNames) {
+      const double best = std::max(index_value(fam, k), alone ? index_value(*alone, k) : 0.0);
+      f.y.push_back(best > 0 ? index_value(fam, k) / best : 0.0);
+      a.y.push_back(alone && best > 0 ? index_value(*alone, k) / best : NAN);
+    }
+    chart.series = {f};
+    if (alone) chart.series.push_back(a);
+    figs += figure(svg_radar_chart(chart), html_escape(name) + ": the family design's indices" +
+                                               (alone ? " beside the optimum found alone" : "") + " (1 = the better).");
+    const double q = fam["Q"].get<double>();
+    rows += "<tr><td>" + html_escape(name) + "</td><td>" + fixed(m["weight"].get<double>(), 2) + "</td><td>" +
+            fixed(q, 4) + "</td>" + interval_cell(fam["S"]) + interval_cell(fam["W"]) + interval_cell(fam["A"]) +
+            interval_cell(fam["C"]) + "<td>" +
+            (alone ? fixed((*alone)["Q"].get<double>(), 4) + " <small>(" + html_escape(alone_study) + ")</small>" : "—") +
+            "</td><td>" + (alone ? fixed((*alone)["Q"].get<double>() - q, 4) : "—") + "</td></tr>";
+  }
+  std::size_t infeasible = 0;
+  std::string first_rule;
+  for (const CellEvaluation& l : c.links)
+    if (l.label.contains("infeasible") && l.label.value("member", "") == r["members"][0].value("name", "")) {
+      if (infeasible++ == 0) first_rule = l.label["infeasible"];
+    }
+  std::string floors;
+  const json floor_list = c.cell.definition["study"].value("floors", json::object());  // a value: items() refers to it
+  for (const auto& [member, f] : floor_list.items())
+    for (const auto& [index, v] : f.items()) floors += (floors.empty() ? "" : ", ") + index + " ≥ " + fixed(v, 3) + " on " + member;
+  return "<h3>One design for " + html_escape(names) + " (" + html_escape(r.value("combine", std::string())) +
+         ")</h3><p>" + (floors.empty() ? std::string("No floors.") : "Floors: " + html_escape(floors) + ". ") +
+         (infeasible ? std::to_string(infeasible) + " evaluations broke a floor and score 0 (the first: " +
+                           html_escape(first_rule) + ")."
+                     : std::string(floors.empty() ? "" : "No evaluation broke one.")) +
+         "</p><table><tr><th>member</th><th>weight</th><th>Q of the family design</th><th>S</th><th>W</th><th>A</th>"
+         "<th>C</th><th>Q optimised alone</th><th>what the compromise costs (ΔQ)</th></tr>" +
+         rows + "</table><div class=grid>" + figs + "</div>" + optimize_section(c, pictures);
 }
 
 }  // namespace
@@ -398,7 +478,9 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
   for (const CellData& c : cells) {
     if (is_slice(c.cell.kind)) slices += slice_section(c);
     if (c.cell.kind == StudyKind::sweep) sweeps += sweep_section(c, db, pictures, nominal_drawn);
-    if (c.cell.kind == StudyKind::optimize) optimisations += optimize_section(c, pictures);
+    if (c.cell.kind == StudyKind::optimize)
+      optimisations += c.cell.result.value("family", false) ? family_section(c, cells, pictures)
+                                                             : optimize_section(c, pictures);
   }
   if (!slices.empty()) h += "<h2>Index landscapes</h2>" + slices;
   if (!sweeps.empty()) h += "<h2>Success spaces</h2><div class=grid>" + sweeps + "</div>";

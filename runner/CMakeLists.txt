@@ -10,6 +10,8 @@ add_library(runner
   optimizer.cpp
   experiment.cpp
   batch.cpp
+  detail/cell_keys.cpp
+  detail/cell_runner.cpp
   detail/sweep.cpp
   detail/record_json.cpp
   detail/progress.cpp

@@ -1,13 +1,16 @@
 #include "runner/experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "geometry/errors.hpp"
 #include "geometry/finger.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
 #include "runner/detail/yaml_map.hpp"
+#include "runner/optimizer.hpp"
 #include "sim/quality_indices.hpp"
 
 namespace glab {
@@ -84,16 +87,56 @@ std::vector<double> offset_values(const OffsetAxis& a) {
   return v;
 }
 
-std::string Cell::label() const {
-  return study->name + "/" + object->name + "/" + task->name + "/" + design->name;
+namespace {
+
+// The distinct names of a family's members' objects (or tasks), in order, joined by '+'.
+template <typename Get>
+std::string joined(const std::vector<Cell::Member>& members, Get get) {
+  std::vector<std::string> names;
+  for (const Cell::Member& m : members)
+    if (std::find(names.begin(), names.end(), get(m)) == names.end()) names.push_back(get(m));
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : "+") + n;
+  return out;
 }
+
+}  // namespace
+
+std::string Cell::object_name() const {
+  return members.empty() ? object->name : joined(members, [](const Member& m) { return m.object->name; });
+}
+std::string Cell::task_name() const {
+  return members.empty() ? task->name : joined(members, [](const Member& m) { return m.task->name; });
+}
+std::string Cell::label() const { return study->name + "/" + object_name() + "/" + task_name() + "/" + design->name; }
+
+namespace {
+
+// An optimisation's evaluations and grasps (runner/optimizer.hpp): the seeds' rounds of successive halving, each
+// keeping half and at least `starts` (more when designs tie: then this is not a bound), then each start's stages.
+std::pair<std::size_t, std::size_t> optimize_plan(const StudyDef& s) {
+  std::size_t evaluations = 0, grasps = 0;
+  std::size_t n = static_cast<std::size_t>(s.seed_designs);
+  const std::size_t starts = static_cast<std::size_t>(s.starts);
+  for (std::size_t g : halving_rounds(s.grasps, s.seed_grasps)) {
+    evaluations += n;
+    grasps += n * g;
+    n = std::min(n, std::max(starts, (n + 1) / 2));
+  }
+  for (const auto& [g, budget] : stage_plan(s.grasps, s.stages, s.max_evaluations)) {
+    evaluations += starts * static_cast<std::size_t>(budget);
+    grasps += starts * static_cast<std::size_t>(budget) * g;
+  }
+  return {evaluations, grasps};
+}
+
+}  // namespace
 
 std::size_t Cell::planned_evaluations() const {
   const StudyDef& s = *study;
   if (s.kind == StudyKind::slice) return static_cast<std::size_t>(s.first.steps);
   if (s.kind == StudyKind::slice2d) return static_cast<std::size_t>(s.first.steps) * static_cast<std::size_t>(s.second.steps);
-  if (s.kind == StudyKind::optimize)
-    return static_cast<std::size_t>(s.seed_designs) + static_cast<std::size_t>(s.starts * s.max_evaluations);
+  if (s.kind == StudyKind::optimize) return optimize_plan(s).first * std::max<std::size_t>(1, members.size());
   return 1;
 }
 
@@ -103,8 +146,47 @@ std::size_t Cell::planned_grasps() const {
     for (const OffsetAxis& a : study->offsets) n *= offset_values(a).size();
     return n + 1;  // and the nominal grasp
   }
+  if (study->kind == StudyKind::optimize) return optimize_plan(*study).second * std::max<std::size_t>(1, members.size());
   return planned_evaluations() * study->grasps;
 }
+
+namespace {
+
+// An optimize study's family keys: combine, cell_weights and floors (members named "object/task" of the study's own).
+void parse_family(const StrictMap& s, StudyDef& st) {
+  std::set<std::string> members;
+  std::string names;
+  for (const std::string& o : st.objects)
+    for (const std::string& t : st.tasks) {
+      members.insert(o + "/" + t);
+      names += (names.empty() ? "" : ", ") + o + "/" + t;
+    }
+  st.combine = s.text("combine", "");
+  if (s.has("combine") && st.combine != "geomean" && st.combine != "min" && st.combine != "weighted")
+    throw InputError(s.at("combine") + ": key 'combine': '" + st.combine + "'; rule: one of geomean, min, weighted");
+  if (s.has("cell_weights")) {
+    if (!st.family()) throw InputError(s.at("cell_weights") + ": key 'cell_weights' needs 'combine' (a family)");
+    const StrictMap w(s.get("cell_weights"), s.source(), "cell_weights (object/task of this study: " + names + ")",
+                      members);
+    for (const auto& kv : s.get("cell_weights")) {
+      const std::string m = kv.first.as<std::string>();
+      st.cell_weights.push_back({m, w.number(m, 1, 0, 1e6, "0 <= weight <= 1e6")});
+    }
+  }
+  if (s.has("floors")) {
+    const StrictMap f(s.get("floors"), s.source(), "floors (object/task of this study: " + names + ")", members);
+    for (const auto& kv : s.get("floors")) {
+      const std::string m = kv.first.as<std::string>();
+      const StrictMap idx(kv.second, s.source(), "floors of '" + m + "'", {"S", "R", "C", "W", "A", "V", "zeta", "Q"});
+      for (const auto& iv : kv.second) {
+        const std::string index = iv.first.as<std::string>();
+        st.floors.push_back({m, index, idx.number(index, 0, 0, 1, "0 <= floor <= 1")});
+      }
+    }
+  }
+}
+
+}  // namespace
 
 Experiment load_experiment(const std::filesystem::path& file) {
   return parse_experiment(read_text_file(file.string(), "experiment"), file);
@@ -203,7 +285,8 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     const StrictMap s(node, source, "a study",
                       {"kind", "name", "objects", "tasks", "designs", "grasps", "seed", "weights", "param", "from",
                        "to", "steps", "param2", "from2", "to2", "steps2", "offsets", "params", "bounds",
-                       "seed_designs", "starts", "max_evaluations", "xtol"});
+                       "seed_designs", "starts", "max_evaluations", "xtol", "method", "seed_grasps", "stages", "combine",
+                       "cell_weights", "floors"});
     StudyDef st;
     const std::string kind = s.text("kind", "");
     const std::optional<StudyKind> parsed = study_kind_from_name(kind);
@@ -230,7 +313,8 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     const std::set<std::string> slice_keys = {"param", "from", "to", "steps"},
                                 slice2_keys = {"param2", "from2", "to2", "steps2"},
                                 sweep_keys = {"offsets"},
-                                opt_keys = {"params", "bounds", "seed_designs", "starts", "max_evaluations", "xtol"};
+                                opt_keys = {"params", "bounds", "seed_designs", "starts", "max_evaluations", "xtol",
+                                            "method", "seed_grasps", "stages", "combine", "cell_weights", "floors"};
     auto forbid = [&](const std::set<std::string>& keys) {
       for (const auto& k : keys)
         if (s.has(k)) throw InputError(s.at(k) + ": key '" + k + "' does not apply to a " + kind + " study");
@@ -286,6 +370,20 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
       st.starts = static_cast<int>(s.integer("starts", 1, 1, 1000));
       st.max_evaluations = static_cast<int>(s.integer("max_evaluations", 40, 1, 100000));
       st.xtol = s.number("xtol", 1e-3, 1e-12, 1, "0 < xtol <= 1 (normalised)");
+      st.method = s.text("method", "nelder-mead");
+      try {
+        if (parse_method(st.method, "key 'method'") == OptimizerMethod::bobyqa && st.params.size() < 2)
+          throw InputError("key 'method': bobyqa needs at least 2 params (given " + std::to_string(st.params.size()) +
+                           ")");
+      } catch (const InputError& err) {
+        throw InputError(s.at("method") + ": " + err.what());
+      }
+      st.seed_grasps = static_cast<std::size_t>(s.integer("seed_grasps", 0, 0, 1000000));
+      st.stages = static_cast<int>(s.integer("stages", 1, 1, 8));
+      if (st.stages > st.max_evaluations)
+        throw InputError(s.at("stages") + ": key 'stages': " + std::to_string(st.stages) + "; rule: at most "
+                         "max_evaluations (" + std::to_string(st.max_evaluations) + "), each stage takes one or more");
+      parse_family(s, st);
     }
     if (varies_design(st.kind))
       for (const std::string& d : st.designs)
@@ -307,7 +405,21 @@ std::vector<Cell> expand_cells(const Experiment& e) {
     return &defs.front();
   };
   std::vector<Cell> cells;
-  for (const StudyDef& s : e.studies)
+  for (const StudyDef& s : e.studies) {
+    if (s.family()) {
+      for (const std::string& d : s.designs) {
+        Cell c;
+        c.ordinal = static_cast<int>(cells.size());
+        c.study = &s;
+        for (const std::string& o : s.objects)
+          for (const std::string& t : s.tasks) c.members.push_back({find(e.objects, o), find(e.tasks, t)});
+        c.object = c.members.front().object;
+        c.task = c.members.front().task;
+        c.design = find(e.designs, d);
+        cells.push_back(c);
+      }
+      continue;
+    }
     for (const std::string& o : s.objects)
       for (const std::string& t : s.tasks)
         for (const std::string& d : s.designs) {
@@ -319,6 +431,7 @@ std::vector<Cell> expand_cells(const Experiment& e) {
           c.design = find(e.designs, d);
           cells.push_back(c);
         }
+  }
   return cells;
 }
 

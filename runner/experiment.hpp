@@ -22,7 +22,10 @@
 //     - {kind: slice2d, param: cut_angle, from: 0, to: 180, steps: 5, param2: cut_depth, from2: 0, to2: 0.03, steps2: 4}
 //     - {kind: sweep, offsets: {x: [-0.025, 0.025, 0.005], z: [-0.025, 0.025, 0.005]}}   # [from, to, step]
 //     - {kind: optimize, params: [cut_depth, cut_angle, cut_tilt], bounds: {cut_angle: [0, 180]},
-//        seed_designs: 10, starts: 1, max_evaluations: 40, xtol: 0.001}
+//        seed_designs: 10, starts: 1, max_evaluations: 40, xtol: 0.001, method: nelder-mead,
+//        seed_grasps: 0, stages: 1}      # seed_grasps > 0: successive halving; stages > 1: coarse to fine
+//     - {kind: optimize, objects: [a, b], tasks: [side], combine: geomean,   # one design for a part family
+//        cell_weights: {a/side: 2}, floors: {a/side: {S: 0.7}}}
 //
 // A cell is one study applied to one object, task and design; the expansion order (studies, then objects, tasks,
 // designs as written) is the cells' ordinal, which shards and reports use.
@@ -76,6 +79,19 @@ struct StudyDef {
   std::vector<std::pair<std::string, std::pair<double, double>>> bounds;  // optimize, user units
   int seed_designs = 10, starts = 1, max_evaluations = 40;
   double xtol = 1e-3;
+  std::string method = "nelder-mead";  // runner/optimizer.hpp's names
+  std::size_t seed_grasps = 0;         // successive halving of the seeds from this many grasps; 0: off
+  int stages = 1;                      // coarse-to-fine stages a run
+  // A family (combine given): one cell over all the study's objects x tasks, its objective the combination of each
+  // member's Q: geomean (weighted geometric mean), min, or weighted (weighted arithmetic mean).
+  std::string combine;
+  std::vector<std::pair<std::string, double>> cell_weights;  // "object/task" -> weight (1 unless given)
+  struct Floor {
+    std::string member, index;  // "object/task"; S, R, C, W, A, V, zeta or Q
+    double value = 0;
+  };
+  std::vector<Floor> floors;  // a design with an index below its floor is infeasible (Q 0)
+  bool family() const { return !combine.empty(); }
 };
 struct Experiment {
   std::string name;
@@ -94,12 +110,21 @@ struct Experiment {
 };
 
 struct Cell {
+  struct Member {
+    const ObjectDef* object = nullptr;
+    const TaskDef* task = nullptr;
+    std::string name() const { return object->name + "/" + task->name; }
+  };
   int ordinal = 0;
   const StudyDef* study = nullptr;
-  const ObjectDef* object = nullptr;
+  const ObjectDef* object = nullptr;  // a family's first member's
   const TaskDef* task = nullptr;
   const DesignDef* design = nullptr;
-  std::string label() const;  // "study/object/task/design"
+  std::vector<Member> members;  // a family's (object, task) pairs; empty otherwise
+  // "study/object/task/design"; a family's object and task are its members' names joined by '+'.
+  std::string label() const;
+  std::string object_name() const;
+  std::string task_name() const;
   // Evaluations (or, for a sweep, swept grasps) it plans: an upper bound for optimisations.
   std::size_t planned_evaluations() const;
   std::size_t planned_grasps() const;

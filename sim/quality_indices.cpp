@@ -212,6 +212,15 @@ double objective(const Indices& x, const Weights& w) {
   return objective(q, wt);
 }
 
+Interval objective_interval(const Indices& x, const Weights& w) {
+  const double wt[7] = {w.S, w.R, w.C, w.W, w.A, w.V, w.zeta};
+  const double lo[7] = {std::min(x.S.low, x.S.value), std::min(x.R.low, x.R.value), std::min(x.C.low, x.C.value),
+                        std::min(x.W.low, x.W.value), std::min(x.A.low, x.A.value), x.V, x.zeta};
+  const double hi[7] = {std::max(x.S.high, x.S.value), std::max(x.R.high, x.R.value), std::max(x.C.high, x.C.value),
+                        std::max(x.W.high, x.W.value), std::max(x.A.high, x.A.value), x.V, x.zeta};
+  return {objective(x, w), objective(lo, wt), objective(hi, wt)};
+}
+
 Indices compute_indices(const IndexInputs& in, const Weights& weights) {
   Indices x;
   x.outcomes = count_outcomes(in.grasps);

@@ -110,5 +110,9 @@ Indices compute_indices(const IndexInputs& in, const Weights& weights);
 // eq. 15 over the point values.
 double objective(const Indices& indices, const Weights& weights);
 double objective(const double (&q)[7], const double (&w)[7]);  // S, R, C, W, A, V, zeta
+// Q's interval: eq. 15 at the lower and at the upper ends of the indices' intervals (V and zeta are exact). Q rises
+// with every index, so the true Q lies inside whenever every index's true value lies inside its own interval: with
+// k weighted interval indices, each at 95 %, that holds at least 1 - 0.05 k of the time (a conservative bound).
+Interval objective_interval(const Indices& indices, const Weights& weights);
 
 }  // namespace glab

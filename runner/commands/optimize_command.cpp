@@ -1,4 +1,4 @@
-// gripperlab optimize: Nelder-Mead over chosen design parameters (runner/optimizer.hpp). Writes, into --out:
+// gripperlab optimize: a chosen method over chosen design parameters (runner/optimizer.hpp). Writes, into --out:
 //   evaluations.jsonl  one line per evaluation as it finishes (a stopped run keeps its work),
 //   best.yaml          the best design, loadable with --design,
 //   best-left.stl, best-right.stl,
@@ -30,6 +30,7 @@ struct OptimizeArgs {
   EvaluationArgs evaluation;
   std::string params = "cut_depth,cut_angle,cut_tilt";
   std::vector<std::string> bounds;  // NAME=LOW:HIGH in user units
+  std::string method = "nelder-mead";
   OptimizerSettings optimizer;
   std::string out = "out/optimize";
   bool json = false;
@@ -37,7 +38,8 @@ struct OptimizeArgs {
 
 nlohmann::json trial_json(const Trial& t) {
   nlohmann::json j = {{"number", t.number}, {"phase", t.phase}, {"x", t.x},
-                      {"design", design_to_json(t.design)}, {"valid", t.valid}, {"Q", t.Q}};
+                      {"design", design_to_json(t.design)}, {"valid", t.valid}, {"Q", t.Q},
+                      {"Q_low", t.Q_low}, {"Q_high", t.Q_high}, {"grasps", t.grasps}};
   if (!t.valid) j["invalid_reason"] = t.invalid_reason;
   else j["indices"] = indices_to_json(t.indices);
   if (t.phase == "seed") j["accepted"] = t.accepted;
@@ -63,6 +65,11 @@ void run(OptimizeArgs args) {
     set_bounds(args.optimizer.parameters, name, lo, hi, "--bounds '" + b + "'");
   }
   args.optimizer.seed = args.evaluation.seed;
+  args.optimizer.method = parse_method(args.method, "--method");
+  args.optimizer.grasps = es.grasps;
+  if (args.optimizer.stages > args.optimizer.max_evaluations)
+    throw InputError("--stages " + std::to_string(args.optimizer.stages) + ": rule: at most --max-evaluations (" +
+                     std::to_string(args.optimizer.max_evaluations) + ")");
   const std::filesystem::path dir(args.out);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -71,12 +78,15 @@ void run(OptimizeArgs args) {
 
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
-  auto evaluator = [&](const FingerDesign& d) {
+  auto evaluator = [&](const FingerDesign& d, std::size_t grasps) {
     Gripper g = ctx.gripper;
     g.design = d;
-    return evaluate_design(ctx.scene, g, ctx.task, es).indices;  // the same seed every time: common random numbers
+    EvaluationSettings with = es;
+    with.grasps = grasps;
+    // The same seed every time: common random numbers.
+    return score_of(evaluate_design(ctx.scene, g, ctx.task, with).indices, es.weights);
   };
-  const std::size_t planned = static_cast<std::size_t>(args.optimizer.seed_designs) +
+  const std::size_t planned = static_cast<std::size_t>(args.optimizer.seed_designs) * (args.optimizer.seed_grasps ? 2 : 1) +
                               static_cast<std::size_t>(args.optimizer.starts * args.optimizer.max_evaluations);
   double best_q = 0;
   const OptimizationResult r = optimize_design(ctx.gripper.design, args.optimizer, evaluator, [&](const Trial& t) {
@@ -84,11 +94,14 @@ void run(OptimizeArgs args) {
     best_q = std::max(best_q, t.Q);
     if (tty) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "\revaluation %d (at most %zu), %s, Q %.4f, best %.4f, %.0f s per evaluation   ",
-                   t.number + 1, planned, t.phase.c_str(), t.Q, best_q, s / (t.number + 1));
+      std::fprintf(stderr, "\revaluation %d (about %zu), %s, %zu grasps, Q %.4f, best %.4f, %.1f s per evaluation   ",
+                   t.number + 1, planned, t.phase.c_str(), t.grasps, t.Q, best_q, s / (t.number + 1));
     }
   });
   if (tty) std::fprintf(stderr, "\n");
+  std::size_t grasps_simulated = 0;
+  for (const Trial& t : r.trials)
+    if (t.valid && t.repeat_of < 0) grasps_simulated += t.grasps;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   FingerDesign best = r.best.design;
@@ -104,11 +117,15 @@ void run(OptimizeArgs args) {
                             {"scene", ctx.scene.name},
                             {"task", ctx.task.name},
                             {"params", args.params},
+                            {"method", args.method},
+                            {"seed_grasps", args.optimizer.seed_grasps},
+                            {"stages", args.optimizer.stages},
                             {"weights", args.evaluation.weights},
                             {"grasps_per_evaluation", es.grasps},
                             {"seed", es.seed},
                             {"threads", es.threads},
                             {"evaluations", r.trials.size()},
+                            {"grasps_simulated", grasps_simulated},
                             {"seconds", seconds},
                             {"start", trial_json(r.best_seed)},
                             {"best", trial_json(r.best)},
@@ -121,10 +138,11 @@ void run(OptimizeArgs args) {
     std::cout << summary.dump(2) << "\n";
     return;
   }
-  std::printf("%zu evaluations of %zu grasps in %.0f s on %d threads\n", r.trials.size(), es.grasps, seconds,
-              es.threads);
-  std::printf("start (%s):  Q %.4f\n", r.best_seed.phase.c_str(), r.best_seed.Q);
-  std::printf("best  (#%d):  Q %.4f\n", r.best.number, r.best.Q);
+  std::printf("%s: %zu evaluations (%zu grasps simulated; %zu a full evaluation) in %.0f s on %d threads\n",
+              args.method.c_str(), r.trials.size(), grasps_simulated, es.grasps, seconds, es.threads);
+  std::printf("start (%s):  Q %.4f  [%.4f, %.4f]\n", r.best_seed.phase.c_str(), r.best_seed.Q, r.best_seed.Q_low,
+              r.best_seed.Q_high);
+  std::printf("best  (#%d):  Q %.4f  [%.4f, %.4f]\n", r.best.number, r.best.Q, r.best.Q_low, r.best.Q_high);
   for (const auto& p : args.optimizer.parameters)
     std::printf("  %-14s %g -> %g\n", p.info->name, user_value(r.best_seed.design, *p.info),
                 user_value(r.best.design, *p.info));
@@ -137,23 +155,34 @@ void run(OptimizeArgs args) {
 
 void add_optimize_command(CLI::App& app) {
   auto args = std::make_shared<OptimizeArgs>();
-  CLI::App* cmd = app.add_subcommand("optimize", "Optimise chosen design parameters for Q by Nelder-Mead (NLopt)");
+  CLI::App* cmd = app.add_subcommand("optimize", "Optimise chosen design parameters for Q (NLopt's local and global methods)");
   add_context_options(*cmd, args->context);
   add_evaluation_options(*cmd, args->evaluation, "S=1,R=1,C=1,W=1,A=1,V=1,zeta=1");
   cmd->add_option("--params", args->params, "Parameters to optimise, within the paper's Table 1 ranges")
       ->capture_default_str();
   cmd->add_option("--bounds", args->bounds,
                   "NAME=LOW:HIGH to search instead of the Table 1 range (user units: degrees for angles); repeatable");
+  cmd->add_option("--method", args->method,
+                  "NLopt's: nelder-mead, bobyqa, sbplx, cobyla, praxis (local), crs2-lm, isres (global)")
+      ->capture_default_str();
+  cmd->add_option("--seed-grasps", args->optimizer.seed_grasps,
+                  "Successive halving of the seeds: their first round's grasps, doubled a round (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  cmd->add_option("--stages", args->optimizer.stages,
+                  "Coarse to fine: stages a run, the grasps doubling to -n while the step shrinks (1: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   cmd->add_option("--seed-designs", args->optimizer.seed_designs, "Random designs tried first (G)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--starts", args->optimizer.starts, "Nelder-Mead runs, from the best accepted seeds (k)")
+  cmd->add_option("--starts", args->optimizer.starts, "Runs, from the best accepted seeds (k)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--max-evaluations", args->optimizer.max_evaluations, "Evaluations per Nelder-Mead run")
+  cmd->add_option("--max-evaluations", args->optimizer.max_evaluations, "Evaluations per run")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--xtol", args->optimizer.xtol, "Stop when the simplex moves less than this (normalised)")
+  cmd->add_option("--xtol", args->optimizer.xtol, "Stop when the steps are below this (normalised)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();

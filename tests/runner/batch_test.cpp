@@ -14,6 +14,7 @@
 #include <iterator>
 #include <map>
 #include <thread>
+#include <cmath>
 
 #include "../test_support.hpp"
 #include "geometry/mesh_io.hpp"
@@ -24,6 +25,8 @@
 
 namespace glab {
 namespace {
+
+using nlohmann::json;
 
 // Every kind of study, small: 9 evaluations of 3 grasps, a 3-grasp sweep (tests/data/small.yaml, which the Slurm
 // test runs too).
@@ -307,6 +310,71 @@ TEST(Batch, StoredGraspsRecomputeTheStoredIndices) {
       ++checked;
     }
   EXPECT_EQ(checked, 2u);
+}
+
+// One design for a part family: the objective is the weighted geometric mean of each member's stored Q (recomputed
+// here from the members' own evaluations), a floor (W >= 0.1 on the box) makes a design infeasible (Q 0, marked), and
+// the members' evaluations are the cache's: a single-cell study of one member with the same seed reuses the family's
+// seeds.
+TEST(Batch, AFamilyOptimisesOneDesignForEveryMemberFromTheirOwnEvaluations) {
+  const auto dir = test::temp_dir();
+  const std::string text = R"(name: family
+grasps: 2
+weights: S=1,W=1
+stress_limit: 25e6
+objects:
+  cyl: {object: cylinder}
+  box: {object: box}
+tasks:
+  side: {task: side}
+designs:
+  flat: {}
+studies:
+  - {kind: optimize, name: family, params: [cut_depth, cut_angle], seed_designs: 2, max_evaluations: 2,
+     combine: geomean, cell_weights: {cyl/side: 2}, floors: {box/side: {W: 0.1}}}
+  - {kind: optimize, name: alone, objects: [cyl], params: [cut_depth, cut_angle], seed_designs: 2, max_evaluations: 2}
+)";
+  const BatchSummary r = run(write_experiment(dir, text), dir / "out", 2);
+  ASSERT_EQ(r.cells, 2u);  // the family, and the single study of cyl
+  EXPECT_EQ(r.cells_failed, 0u) << (r.failures.empty() ? "" : r.failures[0]);
+  EXPECT_GE(r.evaluations_cached, 2u);  // the single study's two seeds were the family's
+  const ResultsDb db(results_path(dir / "out"), true);
+  const auto family = db.cell(db.experiment_cells("family")[0]);
+  ASSERT_TRUE(family.has_value());
+  EXPECT_EQ(family->object, "cyl+box");
+  EXPECT_EQ(family->result["members"].size(), 2u);
+  std::map<int, std::map<std::string, json>> trials;  // number -> member -> (label, member indices)
+  for (const CellEvaluation& ce : db.cell_evaluations(family->key)) {
+    const auto e = db.evaluation(ce.evaluation);
+    ASSERT_TRUE(e.has_value());
+    trials[ce.label["number"].get<int>()][ce.label["member"].get<std::string>()] = {{"label", ce.label},
+                                                                                   {"indices", e->indices}};
+  }
+  ASSERT_GE(trials.size(), 3u);
+  std::size_t infeasible = 0;
+  for (const auto& [number, members] : trials) {
+    ASSERT_EQ(members.size(), 2u);
+    const json& label = members.at("cyl/side")["label"];
+    if (!label["valid"].get<bool>()) continue;
+    const double q_cyl = members.at("cyl/side")["indices"]["Q"], q_box = members.at("box/side")["indices"]["Q"];
+    const double w_box = members.at("box/side")["indices"]["W"]["value"];
+    if (w_box < 0.1) {
+      ++infeasible;
+      EXPECT_EQ(label["Q"].get<double>(), 0.0);
+      EXPECT_NE(label.value("infeasible", "").find("(floor on box/side)"), std::string::npos) << label.dump();
+    } else {
+      EXPECT_FALSE(label.contains("infeasible")) << label.dump();
+      EXPECT_NEAR(label["Q"].get<double>(), std::cbrt(q_cyl * q_cyl * q_box), 1e-12) << number;  // weights 2 and 1
+    }
+  }
+  EXPECT_GE(infeasible, 1u);  // these seeds and grasps give designs on both sides of the floor
+  EXPECT_GT(family->result["best"]["Q"].get<double>(), 0.0);
+  // The report draws the family: its members' radars and the compromise against the single-cell optimum.
+  write_report(db, "family", dir / "report.html");
+  std::ifstream html(dir / "report.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), {});
+  EXPECT_NE(page.find("One design for cyl/side, box/side"), std::string::npos);
+  EXPECT_NE(page.find("optimised alone"), std::string::npos);
 }
 
 // An object or scene a cell would fail on is an input error of the experiment, found before anything runs: one line

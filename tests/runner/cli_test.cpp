@@ -239,20 +239,33 @@ TEST(Cli, OptimizeWritesEveryEvaluationAndALoadableBestDesign) {
   const auto dir = test::temp_dir();
   const CommandResult r = run_gripperlab(
       "optimize --object cylinder --task side -n 2 --params cut_depth,cut_angle --bounds cut_angle=60:120 "
-      "--seed-designs 2 --max-evaluations 3 --stress-limit 25e6 --weights S=1,W=1 --out " + dir.string());
+      "--seed-designs 2 --max-evaluations 4 --method sbplx --seed-grasps 1 --stages 2 --stress-limit 25e6 "
+      "--weights S=1,W=1 --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream log(dir / "evaluations.jsonl");
   int lines = 0;
+  std::size_t last_run_grasps = 0;
   for (std::string line; std::getline(log, line); ++lines) {
     const auto t = nlohmann::json::parse(line);
     EXPECT_EQ(t["number"].get<int>(), lines);
     const double angle = t["design"]["cut_angle"].get<double>();  // degrees in files
     EXPECT_GE(angle, 60 - 1e-9);
     EXPECT_LE(angle, 120 + 1e-9);
+    // Seeds halved from 1 grasp to 2; the run's two stages of 2 evaluations at 1, then 2 grasps.
+    const std::size_t grasps = t["grasps"].get<std::size_t>();
+    EXPECT_TRUE(grasps == 1 || grasps == 2) << grasps;
+    EXPECT_LE(t["Q_low"].get<double>(), t["Q"].get<double>());
+    EXPECT_GE(t["Q_high"].get<double>(), t["Q"].get<double>());
+    if (t["phase"] == "start 1") {
+      EXPECT_GE(grasps, last_run_grasps);
+      last_run_grasps = grasps;
+    }
   }
-  EXPECT_GE(lines, 3);  // the seeds and at least one Nelder-Mead step
-  EXPECT_LE(lines, 2 + 1 + 3);
+  EXPECT_GE(lines, 3);  // the seeds and at least one step
+  EXPECT_LE(lines, 2 + 1 + 1 + 4);
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  EXPECT_EQ(summary["method"], "sbplx");
+  EXPECT_EQ(summary["best"]["grasps"], 2);
   EXPECT_GE(summary["best"]["Q"].get<double>(), summary["start"]["Q"].get<double>());
   const CommandResult finger = run_gripperlab("finger --json --design " + (dir / "best.yaml").string());
   ASSERT_EQ(finger.status, 0) << finger.err;
@@ -260,6 +273,13 @@ TEST(Cli, OptimizeWritesEveryEvaluationAndALoadableBestDesign) {
   const CommandResult bad = run_gripperlab("optimize --object cylinder --params cut_depth --bounds cut_angle=0:90");
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("not among the optimised parameters"), std::string::npos) << bad.err;
+  const CommandResult method = run_gripperlab("optimize --object cylinder --method simplex");
+  EXPECT_EQ(method.status, kExitBadInput);
+  EXPECT_NE(method.err.find("--method: unknown method 'simplex'; rule: one of nelder-mead, bobyqa"), std::string::npos)
+      << method.err;
+  const CommandResult stages = run_gripperlab("optimize --object cylinder --stages 4 --max-evaluations 3");
+  EXPECT_EQ(stages.status, kExitBadInput);
+  EXPECT_NE(stages.err.find("--stages 4: rule: at most --max-evaluations (3)"), std::string::npos) << stages.err;
 }
 
 TEST(Cli, SliceWritesOneRowPerPoint) {

@@ -57,7 +57,8 @@ TEST(Experiment, MatrixExpandsToEveryCombinationInOrder) {
 }
 
 TEST(Experiment, ShippedExperimentsParse) {
-  for (const char* name : {"quickstart", "fig14", "fig15", "fig17", "fig18", "fig19", "fig23"}) {
+  for (const char* name : {"quickstart", "fig14", "fig15", "fig17", "fig18", "fig18-fast", "fig19", "fig22", "fig23",
+                           "optimizers", "family"}) {
     const auto path = std::filesystem::path(GRIPPERLAB_SOURCE_DIR) / "experiments" / (std::string(name) + ".yaml");
     const Experiment e = load_experiment(path);
     EXPECT_EQ(e.name, name);
@@ -68,6 +69,16 @@ TEST(Experiment, ShippedExperimentsParse) {
 }
 
 // Replaces the first occurrence of `from` in the matrix file.
+std::string with(const std::string& from, const std::string& to);
+
+TEST(Experiment, AnOptimisationPlansItsHalvingRoundsAndStages) {
+  const Experiment e = parse(with("max_evaluations: 5}", "max_evaluations: 6, seed_grasps: 5, stages: 2}"));
+  const Cell c = expand_cells(e).back();
+  // Seeds: 4 at 5 grasps, 2 at 10, 2 at 20 (at least `starts` go on); then 2 starts x (3 at 10 grasps + 3 at 20).
+  EXPECT_EQ(c.planned_evaluations(), 4u + 2 + 2 + 2 * (3 + 3));
+  EXPECT_EQ(c.planned_grasps(), 4u * 5 + 2 * 10 + 2 * 20 + 2 * (3 * 10 + 3 * 20));
+}
+
 std::string with(const std::string& from, const std::string& to) {
   std::string s = kMatrix;
   const auto at = s.find(from);
@@ -97,6 +108,11 @@ TEST(Experiment, MalformedFilesNameTheFileLineKeyAndRule) {
       {with("name: matrix", "name: \"..\""), {"test.yaml:1:", "name '..'", "not '.' or '..'"}},
       {with("name: matrix", "name: ."), {"test.yaml:1:", "name '.'", "not '.' or '..'"}},
       {with("flat: {}", "flat: {}\n  flat: {}"), {"test.yaml:", "duplicate key 'flat'", "each key once"}},
+      {with("starts: 2,", "starts: 2, method: simplex,"), {"test.yaml:19:", "unknown method 'simplex'", "isres"}},
+      {with("starts: 2,", "starts: 2, method: bobyqa, params: [cut_depth],"), {"test.yaml:19:", "bobyqa", "2 params"}},
+      {with("max_evaluations: 5}", "max_evaluations: 5, stages: 6}"), {"test.yaml:19:", "'stages': 6", "at most"}},
+      {with("max_evaluations: 5}", "max_evaluations: 5, seed_grasps: -1}"), {"test.yaml:19:", "'seed_grasps'", "0 <="}},
+      {with("{kind: evaluate}", "{kind: evaluate, stages: 2}"), {"test.yaml:14:", "'stages'", "does not apply"}},
   };
   for (const Case& c : cases) {
     const std::string err = test::error_of([&] { parse(c.text); });

@@ -65,6 +65,28 @@ TEST(QualityIndices, ObjectiveIsTheWeightedGeometricMeanAndZeroWhenAnyWeightedIn
   EXPECT_NEAR(objective(same, odd), 0.3, 1e-14);
 }
 
+TEST(QualityIndices, ObjectiveIntervalIsQAtTheIndicesIntervalEnds) {
+  Indices x;
+  x.S = {0.8, 0.7, 0.9};
+  x.W = {0.05, 0.04, 0.06};
+  x.A = {0.25, 0.2, 0.3};
+  x.C = {0.5, 0.0, 1.0};  // unweighted below: its interval must not matter
+  x.V = 0.5;
+  x.zeta = 0.9;
+  const Weights w{0, 0, 0, 1, 1, 0.01, 0.01};  // eq. 16
+  x.Q = objective(x, w);
+  const Interval q = objective_interval(x, w);
+  EXPECT_EQ(q.value, x.Q);
+  const double e = 1 / 2.02;
+  EXPECT_NEAR(q.low, std::pow(0.04 * 0.2 * std::pow(0.5, 0.01) * std::pow(0.9, 0.01), e), 1e-14);
+  EXPECT_NEAR(q.high, std::pow(0.06 * 0.3 * std::pow(0.5, 0.01) * std::pow(0.9, 0.01), e), 1e-14);
+  EXPECT_LT(q.low, q.value);
+  EXPECT_GT(q.high, q.value);
+  // A weighted index whose interval reaches 0 takes Q's lower end to 0, not below.
+  x.A.low = 0;
+  EXPECT_EQ(objective_interval(x, w).low, 0.0);
+}
+
 TEST(QualityIndices, RatiosCountTheirSetsAsThePaperDefinesThem) {
   IndexInputs in;
   for (int i = 0; i < 6; ++i) in.grasps.push_back(record(Outcome::success, 0.11));
