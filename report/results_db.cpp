@@ -216,7 +216,8 @@ void require_schema(const std::filesystem::path& file, std::int64_t version) {
 }  // namespace
 
 ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(file) {
-  if (read_only && !std::filesystem::exists(file))
+  std::error_code ec;  // a path that cannot be looked up (too long, a loop) holds no database either
+  if (read_only && !std::filesystem::exists(file, ec))
     throw InputError(file.string() + ": no such results database");
   const int flags = read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (const int rc = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr); rc != SQLITE_OK) {

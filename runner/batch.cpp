@@ -188,7 +188,8 @@ std::string describe_batch(const Experiment& e, const BatchOptions& o) {
   const std::vector<Cell> cells = expand_cells(e);
   KeyMaker keys(e);
   std::unique_ptr<ResultsDb> db;
-  if (std::filesystem::exists(results_path(o.out))) db = std::make_unique<ResultsDb>(results_path(o.out), true);
+  std::error_code ec;  // a folder that cannot be looked up has no database to read
+  if (std::filesystem::exists(results_path(o.out), ec)) db = std::make_unique<ResultsDb>(results_path(o.out), true);
   std::ostringstream out;
   char buf[512];
   std::size_t n = 0, evaluations = 0, grasps = 0, cached = 0;

@@ -152,6 +152,12 @@ std::size_t Cell::planned_grasps() const {
 
 namespace {
 
+// Whether `path` names something; a path the system cannot even look up (too long, a loop) names nothing.
+bool file_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
+}
+
 // An optimize study's family keys: combine, cell_weights and floors (members named "object/task" of the study's own).
 void parse_family(const StrictMap& s, StudyDef& st) {
   std::set<std::string> members;
@@ -229,7 +235,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     o.object = d.text("object", "");
     if (looks_like_path(o.object)) o.object = resolve_path(source_path, o.object);
     o.unit = d.text("unit", "m");
-    if (looks_like_path(o.object) && !std::filesystem::exists(o.object))
+    if (looks_like_path(o.object) && !file_exists(o.object))
       throw InputError(d.at("object") + ": object '" + o.name + "': no such file " + o.object);
     e.objects.push_back(o);
   }
@@ -243,7 +249,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     if (looks_like_path(t.scene)) t.scene = resolve_path(source_path, t.scene);
     t.grasp = d.numbers("grasp", 6);
     for (const std::string* f : {&t.task, &t.scene})
-      if (looks_like_path(*f) && !std::filesystem::exists(*f))
+      if (looks_like_path(*f) && !file_exists(*f))
         throw InputError(d.at(f == &t.task ? "task" : "scene") + ": task '" + t.name + "': no such file " + *f);
     if (looks_like_path(t.task)) load_task(t.task);  // a bad task file is an input error now, not a failed cell later
     e.tasks.push_back(t);

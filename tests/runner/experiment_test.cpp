@@ -113,6 +113,9 @@ TEST(Experiment, MalformedFilesNameTheFileLineKeyAndRule) {
       {with("max_evaluations: 5}", "max_evaluations: 5, stages: 6}"), {"test.yaml:19:", "'stages': 6", "at most"}},
       {with("max_evaluations: 5}", "max_evaluations: 5, seed_grasps: -1}"), {"test.yaml:19:", "'seed_grasps'", "0 <="}},
       {with("{kind: evaluate}", "{kind: evaluate, stages: 2}"), {"test.yaml:14:", "'stages'", "does not apply"}},
+      // A path too long to look up (found by the experiment fuzzer: std::filesystem::exists threw) names nothing.
+      {with("{object: box}", "{object: meshes/" + std::string(5000, 'a') + ".stl}"), {"test.yaml:5:", "no such file", ".stl"}},
+      {with("{task: top}", "{task: " + std::string(5000, 'b') + ".yaml}"), {"test.yaml:8:", "no such file", ".yaml"}},
   };
   for (const Case& c : cases) {
     const std::string err = test::error_of([&] { parse(c.text); });
