@@ -77,7 +77,7 @@ case "${1:-}" in
     build build-sanitize Sanitize
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
-      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude e2e
+      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude "e2e|statistics"
     tests/fuzz/run_fuzzers.sh build-fuzz "${FUZZ_SECONDS:-20}" "$SIMBODY_PREFIX" ;;
   *)
     sed -n '2,12p' "$0"

@@ -5,13 +5,19 @@ include(GoogleTest)
 # Tests that read the paper's original meshes find them here; they skip, saying so, when the folder is absent.
 set(GRIPPERLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (paper, reference, objects)")
 
+# gripperlab_test(NAME [LABEL label] sources...): one test executable, its tests discovered into CTest.
 function(gripperlab_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main gripperlab_warnings ${GRIPPERLAB_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE GRIPPERLAB_SHARED_DIR="${GRIPPERLAB_SHARED_DIR}"
                              GRIPPERLAB_EXE="$<TARGET_FILE:gripperlab>"
                              GRIPPERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_LABEL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${arg_LABEL})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 set(GRIPPERLAB_TEST_LIBS geometry)
@@ -45,6 +51,10 @@ gripperlab_test(sim_tests
   sim/quality_indices_test.cpp
   sim/evaluation_test.cpp
   sim/parallel_test.cpp)
+
+# The intervals' coverage: hundreds of index computations on synthetic records. Label `statistics`: the sanitizer
+# run leaves them out (the same code runs there in sim_tests).
+gripperlab_test(sim_statistics_tests LABEL statistics sim/quality_indices_coverage_test.cpp)
 
 # Tests of sim's Simbody internals include Simbody themselves.
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
