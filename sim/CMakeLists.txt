@@ -9,6 +9,7 @@ add_library(sim
   grasp_batch.cpp
   parallel.cpp
   quality_indices.cpp
+  pose_models.cpp
   evaluation.cpp
   reference_scene.cpp
   grasp_simulator.cpp

@@ -10,10 +10,6 @@
 namespace glab {
 namespace {
 
-double rotation_angle(const Eigen::Matrix3d& R) {
-  return std::acos(std::clamp((R.trace() - 1) / 2, -1.0, 1.0));
-}
-
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -21,31 +17,6 @@ double percentile(std::vector<double> v, double q) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(at));
   const std::size_t hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-// A model through after-pose i, turning with after-pose k (or the fixed pose i when they hardly differ in rotation).
-PoseModel model_from(const Eigen::Isometry3d& Xi, const Eigen::Isometry3d& Xk, const AlignmentSettings& s) {
-  PoseModel m;
-  m.X_GO = Xi;
-  const Eigen::AngleAxisd relative(Eigen::Matrix3d(Xi.linear().transpose() * Xk.linear()));
-  if (std::abs(relative.angle()) < 2 * s.angle_tolerance) {
-    m.free_turn = false;
-    return m;
-  }
-  m.axis_O = relative.axis().normalized();
-  m.axis_G = (Xi.linear() * m.axis_O).normalized();
-  return m;
-}
-
-struct Scatter {
-  double before = 0, after = 0;
-};
-
-double alignment_of(const Scatter& sum_squares, std::size_t n) {
-  if (n == 0) return 0;
-  const double before = std::sqrt(sum_squares.before / static_cast<double>(n));
-  const double after = std::sqrt(sum_squares.after / static_cast<double>(n));
-  return before > 0 ? std::max(0.0, 1 - after / before) : 0.0;
 }
 
 }  // namespace
@@ -64,94 +35,6 @@ Interval wilson_interval(std::size_t k, std::size_t n) {
   r.low = k == 0 ? 0.0 : std::clamp(centre - half, 0.0, p);
   r.high = k == n ? 1.0 : std::clamp(centre + half, p, 1.0);
   return r;
-}
-
-double pose_model_distance(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s, bool* within) {
-  double angle, offset;
-  const Eigen::Vector3d dp = X.translation() - m.X_GO.translation();
-  if (m.free_turn) {
-    angle = std::acos(std::clamp((X.linear() * m.axis_O).dot(m.axis_G), -1.0, 1.0));
-    offset = (dp - dp.dot(m.axis_G) * m.axis_G).norm();
-  } else {
-    angle = rotation_angle(X.linear() * m.X_GO.linear().transpose());
-    offset = dp.norm();
-  }
-  if (within) *within = angle <= s.angle_tolerance && offset <= s.position_tolerance;
-  return std::hypot(offset / s.position_scale, angle / s.angle_scale);
-}
-
-std::vector<PoseModel> find_pose_models(const std::vector<Eigen::Isometry3d>& before,
-                                        const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s) {
-  GLAB_ASSERT(before.size() == after.size());
-  std::vector<PoseModel> models;
-  if (s.desired_X_GO) {
-    PoseModel m;
-    m.X_GO = *s.desired_X_GO;
-    m.free_turn = s.desired_axis_G.norm() > 0;
-    if (m.free_turn) {
-      m.axis_G = s.desired_axis_G.normalized();
-      m.axis_O = m.X_GO.linear().transpose() * m.axis_G;
-    }
-    for (std::size_t i = 0; i < after.size(); ++i) {
-      bool in = false;
-      pose_model_distance(m, after[i], s, &in);
-      if (in) m.members.push_back(i);
-    }
-    models.push_back(m);
-  } else {
-    std::vector<std::size_t> remaining(after.size());
-    for (std::size_t i = 0; i < remaining.size(); ++i) remaining[i] = i;
-    GraspRng rng(s.seed, 0x416c69676eull);  // "Align"
-    while (remaining.size() >= std::max<std::size_t>(s.min_members, 2)) {
-      PoseModel best;
-      for (int t = 0; t < s.ransac_pairs; ++t) {
-        const std::size_t a = remaining[rng.next() % remaining.size()];
-        const std::size_t b = remaining[rng.next() % remaining.size()];
-        if (a == b) continue;
-        PoseModel m = model_from(after[a], after[b], s);
-        for (std::size_t i : remaining) {
-          bool in = false;
-          pose_model_distance(m, after[i], s, &in);
-          if (in) m.members.push_back(i);
-        }
-        if (m.members.size() > best.members.size()) best = std::move(m);
-      }
-      if (best.members.size() < s.min_members) break;
-      // Refine: the model through its members' mean position and mean axis (the RANSAC model runs through one
-      // member, which would count that member's own scatter twice), then take its inliers again.
-      Eigen::Vector3d p = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero();
-      for (std::size_t i : best.members) {
-        p += after[i].translation();
-        axis += after[i].linear() * best.axis_O;
-      }
-      best.X_GO.translation() = p / static_cast<double>(best.members.size());
-      if (best.free_turn && axis.norm() > 0) best.axis_G = axis.normalized();
-      best.members.clear();
-      for (std::size_t i : remaining) {
-        bool in = false;
-        pose_model_distance(best, after[i], s, &in);
-        if (in) best.members.push_back(i);
-      }
-      if (best.members.size() < s.min_members) break;
-      std::vector<std::size_t> rest;
-      std::set_difference(remaining.begin(), remaining.end(), best.members.begin(), best.members.end(),
-                          std::back_inserter(rest));
-      remaining = std::move(rest);
-      models.push_back(std::move(best));
-    }
-  }
-  for (PoseModel& m : models) {
-    Scatter sq;
-    for (std::size_t i : m.members) {
-      sq.before += std::pow(pose_model_distance(m, before[i], s), 2);
-      sq.after += std::pow(pose_model_distance(m, after[i], s), 2);
-    }
-    const double n = static_cast<double>(std::max<std::size_t>(1, m.members.size()));
-    m.rms_before = std::sqrt(sq.before / n);
-    m.rms_after = std::sqrt(sq.after / n);
-    m.alignment = alignment_of(sq, m.members.size());
-  }
-  return models;
 }
 
 Weights parse_weights(const std::string& text, Weights w) {
@@ -263,36 +146,23 @@ Indices compute_indices(const IndexInputs& in, const Weights& weights) {
       before.push_back(r.X_GO_before);
       after.push_back(r.X_GO_after);
     }
+  // Its interval: the percentile bootstrap, each resample's families refitted (mean shift from the fitted modes, then
+  // the memberships), so that it holds the variance of the families' fit too.
   x.pose_models = find_pose_models(before, after, in.alignment);
   const std::size_t n = before.size();
   x.A.n = n;
-  auto alignment_index = [&](const std::vector<std::size_t>& multiplicity) {
-    double sum = 0;
-    for (const PoseModel& m : x.pose_models) {
-      Scatter sq;
-      std::size_t count = 0;
-      for (std::size_t i : m.members) {
-        const double k = static_cast<double>(multiplicity[i]);
-        if (k == 0) continue;
-        sq.before += k * std::pow(pose_model_distance(m, before[i], in.alignment), 2);
-        sq.after += k * std::pow(pose_model_distance(m, after[i], in.alignment), 2);
-        count += multiplicity[i];
-      }
-      sum += static_cast<double>(count) * alignment_of(sq, count);
-    }
-    return n ? sum / static_cast<double>(n) : 0.0;
-  };
   if (n > 0) {
-    x.A.value = alignment_index(std::vector<std::size_t>(n, 1));
+    x.A.value = alignment_index(x.pose_models, static_cast<double>(n));
     std::vector<double> values;
-    std::vector<std::size_t> multiplicity(n);
+    std::vector<double> multiplicity(n);
     for (int b = 0; b < in.bootstrap; ++b) {
-      std::fill(multiplicity.begin(), multiplicity.end(), 0);
-      for (std::size_t k = 0; k < n; ++k) ++multiplicity[rng.next() % n];
-      values.push_back(alignment_index(multiplicity));
+      std::fill(multiplicity.begin(), multiplicity.end(), 0.0);
+      for (std::size_t k = 0; k < n; ++k) multiplicity[rng.next() % n] += 1;
+      values.push_back(alignment_index(refit_pose_models(x.pose_models, before, after, multiplicity, in.alignment),
+                                       static_cast<double>(n)));
     }
-    x.A.low = percentile(values, 0.025);
-    x.A.high = percentile(values, 0.975);
+    x.A.low = std::min(x.A.value, percentile(values, 0.025));
+    x.A.high = std::max(x.A.value, percentile(values, 0.975));
   }
   x.Q = objective(x, weights);
   return x;

@@ -49,10 +49,11 @@ gripperlab_test(sim_tests
   sim/grasp_simulator_test.cpp
   sim/grasp_quality_test.cpp
   sim/quality_indices_test.cpp
+  sim/pose_models_test.cpp
   sim/evaluation_test.cpp
   sim/parallel_test.cpp)
 
-# The intervals' coverage: hundreds of index computations on synthetic records. Label `statistics`: the sanitizer
+# The intervals' coverage: thousands of index computations on synthetic records. Label `statistics`: the sanitizer
 # run leaves them out (the same code runs there in sim_tests).
 gripperlab_test(sim_statistics_tests LABEL statistics sim/quality_indices_coverage_test.cpp)
 
@@ -118,6 +119,8 @@ endif()
 # Benchmarks: programs that print their figures (never timed tests). Built with the tests, run by hand.
 add_executable(planning_bench bench/planning_bench.cpp)
 target_link_libraries(planning_bench PRIVATE sim gripperlab_warnings)
+add_executable(alignment_bench bench/alignment_bench.cpp)
+target_link_libraries(alignment_bench PRIVATE sim gripperlab_warnings)
 
 # Integration test on a real one-machine Slurm cluster (tests/slurm/slurm_cluster_test.sh): shards as a job array,
 # the dependent merge, and the merged database against a single-process run. Skipped (exit 77) without root or

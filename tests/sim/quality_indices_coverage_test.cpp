@@ -1,25 +1,24 @@
 // Do the 95 % intervals of sim/quality_indices.hpp cover? Each test draws 400 independent samples from a population
 // whose index is known and counts how often the interval holds it: 93-97 % of the time for a 95 % interval (the
-// count's own standard deviation is 1.1 %). Synthetic records, no simulation. Label `statistics`: hundreds of index
-// computations, so the sanitizer run leaves them out (the same code runs there in quality_indices_test).
-// A's interval is not here: it does not cover yet (issue 26).
+// count's own standard deviation is 1.1 %). Synthetic records, no simulation. Label `statistics`: thousands of
+// index computations, so the sanitizer run leaves them out (the same code runs there in quality_indices_test).
 #include "sim/quality_indices.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "sim/random.hpp"
+#include "pose_family_mixtures.hpp"
 
 namespace glab {
 namespace {
 
 constexpr int kTrials = 400;
 
-void expect_coverage(int covered, const std::string& what) {
+void expect_coverage(int covered, const std::string& what, double least = 0.93) {
   const double share = static_cast<double>(covered) / kTrials;
   std::printf("%s: covered in %d of %d\n", what.c_str(), covered, kTrials);
-  EXPECT_GE(share, 0.93) << what << ": the interval held the true value in " << covered << " of " << kTrials;
+  EXPECT_GE(share, least) << what << ": the interval held the true value in " << covered << " of " << kTrials;
   EXPECT_LE(share, 0.97) << what << ": the interval held the true value in " << covered << " of " << kTrials;
 }
 
@@ -69,11 +68,38 @@ TEST(QualityIndicesCoverage, BootstrapIntervalOfWCovers) {
       GraspRecord r = with_outcome(Outcome::success);
       const double u = rng.uniform();
       r.wrench.epsilon = in.friction * u * u;
+      // Every pose the same: A has one family and nothing to bootstrap but its fit.
       in.grasps.push_back(r);
     }
     W += holds(compute_indices(in, Weights{}).W, 1.0 / 3);
   }
   expect_coverage(W, "W");
+}
+
+// A, on the mixtures of pose_models_test: one family, two families, a family in uniform scatter. Its percentile
+// interval covers about 93.5 %, short of 95 % (2,000 draws each, docs/indices.md): the bootstrap of a ratio of
+// scatters is too narrow at these sizes, as it is for an oracle that knows the families (93.8 %). Issue 26 stays open
+// on it; the test holds the 91 % the interval does reach.
+TEST(QualityIndicesCoverage, BootstrapIntervalOfACovers) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
+    int A = 0;
+    double truth = 0;
+    for (int t = 0; t < kTrials; ++t) {
+      const test::Mixture m(families, 150, 1000 + static_cast<std::uint64_t>(t));
+      truth = m.true_alignment();
+      IndexInputs in;
+      for (std::size_t i = 0; i < m.after.size(); ++i) {
+        GraspRecord r = with_outcome(Outcome::success);
+        r.X_GO_before = m.before[i];
+        r.X_GO_after = m.after[i];
+        in.grasps.push_back(r);
+      }
+      in.seed = 1000 + static_cast<std::uint64_t>(t);
+      A += holds(compute_indices(in, Weights{}).A, truth);
+    }
+    expect_coverage(A, "A of " + std::to_string(families.size()) + " families, share " +
+                           std::to_string(families[0].share) + " (true A " + std::to_string(truth) + ")", 0.91);
+  }
 }
 
 }  // namespace

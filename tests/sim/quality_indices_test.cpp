@@ -127,7 +127,8 @@ TEST(QualityIndices, WrenchIndexIsTheMeanEpsilonOverMuCappedAtOne) {
 }
 
 // A V groove cradles a cylinder: whatever its pose before, after the grasp its axis lies along the groove (turned
-// about its own axis and slid along it at random). Flat fingers on a sphere leave it where it was.
+// about its own axis and slid along it at random). Flat fingers on a sphere leave it where it was: tilted 11-29 deg,
+// well beyond the alignment kernel's 4 deg, so that the two are told apart.
 struct Cradle {
   std::vector<Eigen::Isometry3d> before, after;
   explicit Cradle(int n, double aligned_share = 1.0) {
@@ -135,7 +136,7 @@ struct Cradle {
     const Eigen::Vector3d groove = Eigen::Vector3d::UnitY();  // the groove's direction in the gripper frame
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d offset(rng.uniform(-2e-3, 2e-3), rng.uniform(-5e-3, 5e-3), rng.uniform(-5e-3, 5e-3));
-      const Eigen::Matrix3d tilt = turn(Eigen::Vector3d(rng.uniform(-1, 1), 0, rng.uniform(-1, 1)), rng.uniform(0.05, 0.3));
+      const Eigen::Matrix3d tilt = turn(Eigen::Vector3d(rng.uniform(-1, 1), 0, rng.uniform(-1, 1)), rng.uniform(0.2, 0.5));
       // The object's own axis is its z; it lies along the groove when aligned.
       const Eigen::Matrix3d lying = turn(Eigen::Vector3d::UnitX(), -M_PI / 2);  // object z -> gripper y
       const Eigen::Matrix3d spin = turn(Eigen::Vector3d::UnitZ(), rng.uniform(0, 2 * M_PI));
@@ -199,7 +200,8 @@ TEST(QualityIndices, AlignmentToADesiredPoseCountsOnlyThatPose) {
   in.alignment.desired_axis_G = Eigen::Vector3d::UnitY();
   EXPECT_GT(compute_indices(in, Weights{}).A.value, 0.95);
   in.alignment.desired_X_GO = pose(Eigen::Vector3d(0, 0, 10e-3), turn(Eigen::Vector3d::UnitX(), -M_PI / 2));
-  EXPECT_EQ(compute_indices(in, Weights{}).A.value, 0.0);  // the grasps all end 14 mm from it
+  // The grasps all end 14 mm from it: their memberships are exp(-98)-small, not 0.
+  EXPECT_LT(compute_indices(in, Weights{}).A.value, 1e-9);
 }
 
 TEST(QualityIndices, WeightsParseAndBadOnesSayWhy) {

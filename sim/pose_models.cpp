@@ -1,0 +1,321 @@
+#include "sim/pose_models.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/errors.hpp"
+#include "sim/random.hpp"
+
+namespace glab {
+namespace {
+
+// The background's log kernel: a family's kernel three widths from its centre.
+constexpr double kLogBackground = -4.5;
+// Two modes nearer than this (in kernel widths) are one: the kernel density of two poses has two modes only when they
+// lie more than two kernel widths apart, and mean shift brings the seeds of one mode together (slowly at its top).
+constexpr double kSameMode = 1.0;
+
+double rotation_angle(const Eigen::Matrix3d& R) { return std::acos(std::clamp((R.trace() - 1) / 2, -1.0, 1.0)); }
+
+struct Offsets {
+  double position = 0, angle = 0;
+};
+
+Offsets offsets_of(const PoseModel& m, const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d dp = X.translation() - m.X_GO.translation();
+  if (m.free_turn)
+    return {(dp - dp.dot(m.axis_G) * m.axis_G).norm(),
+            std::acos(std::clamp((X.linear() * m.axis_O).dot(m.axis_G), -1.0, 1.0))};
+  return {dp.norm(), rotation_angle(X.linear() * m.X_GO.linear().transpose())};
+}
+
+// The squared distance in units of the kernel's widths.
+double tolerance_distance2(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s) {
+  const Offsets o = offsets_of(m, X);
+  const double p = o.position / s.position_tolerance, a = o.angle / s.angle_tolerance;
+  return p * p + a * a;
+}
+
+// The kernel: Gaussian, its widths position_tolerance and angle_tolerance.
+double log_kernel(double distance2) { return -distance2 / 2; }
+
+// A model through after-pose i, turning with after-pose k (or the fixed pose i when they hardly differ in rotation).
+PoseModel model_from(const Eigen::Isometry3d& Xi, const Eigen::Isometry3d& Xk, const AlignmentSettings& s) {
+  PoseModel m;
+  m.X_GO = Xi;
+  const Eigen::AngleAxisd relative(Eigen::Matrix3d(Xi.linear().transpose() * Xk.linear()));
+  if (std::abs(relative.angle()) < 2 * s.angle_tolerance) {
+    m.free_turn = false;
+    return m;
+  }
+  m.axis_O = relative.axis().normalized();
+  m.axis_G = (Xi.linear() * m.axis_O).normalized();
+  return m;
+}
+
+std::vector<std::size_t> inliers(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after,
+                                 const std::vector<std::size_t>& among, const AlignmentSettings& s) {
+  std::vector<std::size_t> in;
+  for (std::size_t i : among) {
+    bool within = false;
+    pose_model_distance(m, after[i], s, &within);
+    if (within) in.push_back(i);
+  }
+  return in;
+}
+
+// The model's centre (and axis) moved to the weighted mean of the poses: for a pose, the mean position and the
+// rotation nearest the weighted sum of the rotations (the chordal mean); for an axis, the mean position and the mean
+// direction the poses give the object's axis.
+void move_to_mean(PoseModel& m, const std::vector<double>& weights, const std::vector<Eigen::Isometry3d>& after) {
+  double total = 0;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const double w = weights[i];
+    if (w == 0) continue;
+    total += w;
+    p += w * after[i].translation();
+    if (m.free_turn) axis += w * (after[i].linear() * m.axis_O);
+    else rotation += w * after[i].linear();
+  }
+  if (!(total > 0)) return;
+  m.X_GO.translation() = p / total;
+  if (m.free_turn) {
+    if (axis.norm() > 0) m.axis_G = axis.normalized();
+    return;
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(rotation, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+  flip(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+  m.X_GO.linear() = svd.matrixU() * flip * svd.matrixV().transpose();
+}
+
+// An axis model leaves the turn about it and the slide along it free, so it holds any tight family: it stands only
+// when the pose that gave it its axis (b) is on it (a pair from two families is not) and most of its inliers lie
+// beyond the kernel's widths from the pose at their mean (the object does turn or slide).
+bool keeps_turning(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after, std::size_t b,
+                   const AlignmentSettings& s) {
+  bool on = false;
+  pose_model_distance(m, after[b], s, &on);
+  if (!on) return false;
+  PoseModel fixed;
+  fixed.free_turn = false;
+  fixed.X_GO = after[m.members.front()];
+  std::vector<double> w(after.size(), 0.0);
+  for (std::size_t i : m.members) w[i] = 1;
+  move_to_mean(fixed, w, after);
+  return 2 * inliers(fixed, after, m.members, s).size() < m.members.size();
+}
+
+// Seeds: RANSAC, largest first, each one's inliers removed before the next is sought. Inliers are counted within
+// half the kernel's widths (1 mm and 2 deg, the original's tolerances), so that a family gets several seeds rather
+// than two near families one seed between them.
+std::vector<PoseModel> seeds_of(const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s) {
+  AlignmentSettings narrow = s;
+  narrow.position_tolerance /= 2;
+  narrow.angle_tolerance /= 2;
+  std::vector<PoseModel> seeds;
+  std::vector<std::size_t> remaining(after.size());
+  for (std::size_t i = 0; i < remaining.size(); ++i) remaining[i] = i;
+  GraspRng rng(s.seed, 0x416c69676eull);  // "Align"
+  while (remaining.size() >= 2) {
+    PoseModel best;
+    for (int t = 0; t < s.ransac_pairs; ++t) {
+      const std::size_t a = remaining[rng.next() % remaining.size()];
+      const std::size_t b = remaining[rng.next() % remaining.size()];
+      if (a == b) continue;
+      PoseModel m = model_from(after[a], after[b], narrow);
+      m.members = inliers(m, after, remaining, narrow);
+      if (m.free_turn && !keeps_turning(m, after, b, s)) {
+        m = PoseModel{};
+        m.free_turn = false;
+        m.X_GO = after[a];
+        m.members = inliers(m, after, remaining, narrow);
+      }
+      if (m.members.size() > best.members.size()) best = std::move(m);
+    }
+    if (best.members.size() < std::clamp<std::size_t>(s.min_members, 1, 2)) break;
+    std::vector<std::size_t> rest;
+    std::set_difference(remaining.begin(), remaining.end(), best.members.begin(), best.members.end(),
+                        std::back_inserter(rest));
+    remaining = std::move(rest);
+    seeds.push_back(std::move(best));
+  }
+  return seeds;
+}
+
+// Mean shift: each model climbs the kernel density of the after-poses (every pose weighted by its kernel at the
+// model and its multiplicity), `steps` times. The weights do not compete between models, so a model's path depends
+// on the poses alone, not on which other models there are.
+void mean_shift(std::vector<PoseModel>& models, const std::vector<Eigen::Isometry3d>& after,
+                const std::vector<double>& multiplicity, const AlignmentSettings& s, int steps) {
+  std::vector<double> w(after.size());
+  for (PoseModel& m : models)
+    for (int step = 0; step < steps; ++step) {
+      for (std::size_t i = 0; i < after.size(); ++i)
+        w[i] = multiplicity[i] == 0 ? 0.0 : multiplicity[i] * std::exp(log_kernel(tolerance_distance2(m, after[i], s)));
+      move_to_mean(m, w, after);
+    }
+}
+
+// The kernel mass of the poses at a model.
+double mass_at(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after, const std::vector<double>& multiplicity,
+               const AlignmentSettings& s) {
+  double mass = 0;
+  for (std::size_t i = 0; i < after.size(); ++i)
+    if (multiplicity[i] != 0) mass += multiplicity[i] * std::exp(log_kernel(tolerance_distance2(m, after[i], s)));
+  return mass;
+}
+
+// Of the models at one mode, the one seeded by the most poses stays (seeds come largest first). An axis and a pose at
+// one mode are one family too: the axis stays only when it holds twice the kernel mass of the pose (the object turns
+// or slides about it), else the pose does (the axis held the pose's family and whatever lay along its line).
+void merge_modes(std::vector<PoseModel>& models, const std::vector<Eigen::Isometry3d>& after,
+                 const std::vector<double>& multiplicity, const AlignmentSettings& s) {
+  std::vector<PoseModel> kept;
+  for (PoseModel& m : models) {
+    bool same = false;
+    for (const PoseModel& k : kept)
+      same = same || (k.free_turn == m.free_turn && tolerance_distance2(k, m.X_GO, s) < kSameMode * kSameMode);
+    if (!same) kept.push_back(std::move(m));
+  }
+  std::vector<double> mass;
+  for (const PoseModel& m : kept) mass.push_back(mass_at(m, after, multiplicity, s));
+  std::vector<char> drop(kept.size(), 0);
+  for (std::size_t f = 0; f < kept.size(); ++f)
+    for (std::size_t x = 0; x < kept.size(); ++x) {
+      if (!kept[f].free_turn || kept[x].free_turn || drop[f] || drop[x]) continue;
+      if (tolerance_distance2(kept[f], kept[x].X_GO, s) >= kSameMode * kSameMode) continue;
+      if (mass[f] >= 2 * mass[x]) drop[x] = 1;
+      else drop[f] = 1;
+    }
+  models.clear();
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    if (!drop[j]) models.push_back(std::move(kept[j]));
+}
+
+// Memberships r[j][i] (times the pose's multiplicity) of pose i in family j: the families' kernels and the
+// background's, in proportion to their shares, which a few EM steps estimate. Sets each family's share and weight.
+std::vector<std::vector<double>> memberships(std::vector<PoseModel>& models, const std::vector<Eigen::Isometry3d>& after,
+                                             const std::vector<double>& multiplicity, const AlignmentSettings& s) {
+  const std::size_t k = models.size();
+  std::vector<std::vector<double>> kernels(k, std::vector<double>(after.size()));
+  for (std::size_t j = 0; j < k; ++j)
+    for (std::size_t i = 0; i < after.size(); ++i)
+      kernels[j][i] = std::exp(log_kernel(tolerance_distance2(models[j], after[i], s)));
+  double n = 0;
+  for (double m : multiplicity) n += m;
+  std::vector<double> share(k + 1, 1.0 / static_cast<double>(k + 1));  // the last: the background's
+  std::vector<std::vector<double>> r(k, std::vector<double>(after.size()));
+  std::vector<double> p(k + 1);
+  for (int step = 0; step < 10; ++step) {
+    std::vector<double> next(k + 1, 0.0);
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      double sum = p[k] = share[k] * std::exp(kLogBackground);
+      for (std::size_t j = 0; j < k; ++j) sum += p[j] = share[j] * kernels[j][i];
+      for (std::size_t j = 0; j <= k; ++j) {
+        const double rij = sum > 0 ? multiplicity[i] * p[j] / sum : 0.0;
+        if (j < k) r[j][i] = rij;
+        next[j] += rij;
+      }
+    }
+    for (std::size_t j = 0; j <= k; ++j) share[j] = next[j] / n;
+  }
+  for (std::size_t j = 0; j < k; ++j) {
+    models[j].share = share[j];
+    models[j].weight = 0;
+    for (double rij : r[j]) models[j].weight += rij;
+  }
+  return r;
+}
+
+// Mean shift from `models`, one model a mode, the memberships, and each family's alignment; families of a summed
+// membership below min_members go.
+std::vector<PoseModel> fit(std::vector<PoseModel> models, const std::vector<Eigen::Isometry3d>& before,
+                           const std::vector<Eigen::Isometry3d>& after, const std::vector<double>& multiplicity,
+                           const AlignmentSettings& s, int steps) {
+  const bool desired = s.desired_X_GO.has_value();
+  if (!desired) {
+    mean_shift(models, after, multiplicity, s, steps);
+    merge_modes(models, after, multiplicity, s);
+  }
+  std::vector<std::vector<double>> r = memberships(models, after, multiplicity, s);
+  if (!desired) {
+    std::vector<PoseModel> kept;
+    for (PoseModel& m : models)
+      if (m.weight >= static_cast<double>(s.min_members)) kept.push_back(std::move(m));
+    if (kept.size() != models.size()) {
+      models = std::move(kept);
+      r = memberships(models, after, multiplicity, s);
+    }
+  }
+  for (std::size_t j = 0; j < models.size(); ++j) {
+    PoseModel& m = models[j];
+    double sq_before = 0, sq_after = 0;
+    m.members.clear();
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      const double w = r[j][i];
+      if (w == 0) continue;
+      sq_before += w * std::pow(pose_model_distance(m, before[i], s), 2);
+      sq_after += w * std::pow(pose_model_distance(m, after[i], s), 2);
+      if (w >= 0.5 * multiplicity[i]) m.members.push_back(i);
+    }
+    const double w = std::max(m.weight, std::numeric_limits<double>::min());
+    m.rms_before = std::sqrt(sq_before / w);
+    // The centre is (near) the members' own mean after the grasp, which takes one degree of freedom from their
+    // scatter about it (Bessel): without the correction a family of n poses reads (1 - a_j) / 2n too well aligned.
+    // The before poses played no part in placing it.
+    m.rms_after = std::sqrt(sq_after / std::max(w - 1, w / 2));
+    m.alignment = m.rms_before > 0 ? std::max(0.0, 1 - m.rms_after / m.rms_before) : 0.0;
+  }
+  std::stable_sort(models.begin(), models.end(), [](const PoseModel& a, const PoseModel& b) { return a.weight > b.weight; });
+  return models;
+}
+
+}  // namespace
+
+double pose_model_distance(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s, bool* within) {
+  const Offsets o = offsets_of(m, X);
+  if (within) *within = o.angle <= s.angle_tolerance && o.position <= s.position_tolerance;
+  return std::hypot(o.position / s.position_scale, o.angle / s.angle_scale);
+}
+
+std::vector<PoseModel> find_pose_models(const std::vector<Eigen::Isometry3d>& before,
+                                        const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s) {
+  GLAB_ASSERT(before.size() == after.size());
+  if (after.empty()) return {};
+  std::vector<PoseModel> seeds;
+  if (s.desired_X_GO) {
+    PoseModel m;
+    m.X_GO = *s.desired_X_GO;
+    m.free_turn = s.desired_axis_G.norm() > 0;
+    if (m.free_turn) {
+      m.axis_G = s.desired_axis_G.normalized();
+      m.axis_O = m.X_GO.linear().transpose() * m.axis_G;
+    }
+    seeds.push_back(m);
+  } else {
+    seeds = seeds_of(after, s);
+  }
+  return fit(std::move(seeds), before, after, std::vector<double>(after.size(), 1.0), s, s.fit_iterations);
+}
+
+std::vector<PoseModel> refit_pose_models(const std::vector<PoseModel>& fitted,
+                                         const std::vector<Eigen::Isometry3d>& before,
+                                         const std::vector<Eigen::Isometry3d>& after,
+                                         const std::vector<double>& multiplicity, const AlignmentSettings& s) {
+  GLAB_ASSERT(before.size() == after.size() && multiplicity.size() == after.size());
+  return fit(fitted, before, after, multiplicity, s, s.refit_iterations);
+}
+
+double alignment_index(const std::vector<PoseModel>& models, double poses) {
+  if (!(poses > 0)) return 0;
+  double sum = 0;
+  for (const PoseModel& m : models) sum += m.weight * m.alignment;
+  return sum / poses;
+}
+
+}  // namespace glab

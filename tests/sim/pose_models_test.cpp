@@ -1,0 +1,96 @@
+// The pose families behind the alignment index (sim/pose_models.hpp) on synthetic poses of known mixtures
+// (tests/sim/pose_family_mixtures.hpp): A is their known alignment, and it does not jump when the poses move a little.
+#include "sim/pose_models.hpp"
+
+#include <gtest/gtest.h>
+
+#include "pose_family_mixtures.hpp"
+
+namespace glab {
+namespace {
+
+using test::Family;
+using test::Mixture;
+
+double alignment_of(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after) {
+  return alignment_index(find_pose_models(before, after, AlignmentSettings{}), static_cast<double>(after.size()));
+}
+
+// Each pose moved 0.1 mm in a random direction and turned 0.1 deg about a random axis.
+Eigen::Isometry3d nudged(const Eigen::Isometry3d& X, GraspRng& rng) {
+  const Eigen::Vector3d d = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+  const Eigen::Vector3d axis = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+  Eigen::Isometry3d Y = X;
+  Y.translation() += 0.1e-3 * d;
+  Y.linear() = Eigen::AngleAxisd(0.1 * test::kDegree, axis).toRotationMatrix() * X.linear();
+  return Y;
+}
+
+TEST(PoseModels, KnownMixturesGiveTheirKnownAlignment) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
+    const Mixture m(families, 3000, 11);
+    const std::vector<PoseModel> models = find_pose_models(m.before, m.after, AlignmentSettings{});
+    EXPECT_EQ(models.size(), families.size());
+    const double A = alignment_index(models, 3000.0);
+    EXPECT_NEAR(A, m.drawn_alignment(), 0.02) << families.size() << " families, share " << families[0].share;
+    EXPECT_NEAR(A, m.true_alignment(), 0.03);
+  }
+}
+
+// Where the hard tolerances used to split and merge families at random: two families 1.5 mm apart, each about as
+// wide as the tolerance, beside the three mixtures above.
+std::vector<Family> ambiguous() {
+  Family a, b;
+  a.share = b.share = 0.45;
+  a.after_mm = b.after_mm = 0.6;
+  a.after_deg = b.after_deg = 0.8;
+  b.p_GO = Eigen::Vector3d(1.5e-3, 0, 0);
+  return {a, b};
+}
+
+TEST(PoseModels, PosesMoved0p1MillimetreAnd0p1DegreeMoveALessThan0p02) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter(), ambiguous()})
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const Mixture m(families, 300, seed);
+      const double A = alignment_of(m.before, m.after);
+      for (std::uint64_t nudge = 0; nudge < 10; ++nudge) {
+        GraspRng rng(seed, nudge);
+        std::vector<Eigen::Isometry3d> before, after;
+        for (std::size_t i = 0; i < m.after.size(); ++i) {
+          before.push_back(nudged(m.before[i], rng));
+          after.push_back(nudged(m.after[i], rng));
+        }
+        EXPECT_LT(std::abs(alignment_of(before, after) - A), 0.02)
+            << families.size() << " families, share " << families[0].share << ", seed " << seed << ", nudge " << nudge;
+      }
+    }
+}
+
+// A bootstrap resample counted once each is the sample itself: the refit stays at the fit.
+TEST(PoseModels, RefitToTheSampleItselfKeepsTheFit) {
+  const Mixture m(test::two_families(), 400, 5);
+  const std::vector<PoseModel> fitted = find_pose_models(m.before, m.after, AlignmentSettings{});
+  const std::vector<PoseModel> refitted =
+      refit_pose_models(fitted, m.before, m.after, std::vector<double>(400, 1.0), AlignmentSettings{});
+  ASSERT_EQ(refitted.size(), fitted.size());
+  EXPECT_NEAR(alignment_index(refitted, 400), alignment_index(fitted, 400), 1e-6);
+  for (std::size_t j = 0; j < fitted.size(); ++j) EXPECT_NEAR(refitted[j].weight, fitted[j].weight, 1e-3);
+}
+
+// Memberships are soft: a pose between two families shares itself between them, and no family claims more than
+// the poses there are.
+TEST(PoseModels, MembershipsSumToAtMostThePoses) {
+  const Mixture m(ambiguous(), 300, 9);
+  double total = 0;
+  for (const PoseModel& f : find_pose_models(m.before, m.after, AlignmentSettings{})) {
+    EXPECT_GT(f.share, 0);
+    EXPECT_GE(f.alignment, 0);
+    EXPECT_LE(f.alignment, 1);
+    total += f.weight;
+  }
+  EXPECT_LE(total, 300 + 1e-9);
+  EXPECT_GT(total, 0.8 * 300);  // 90 % of the poses are in the two families
+}
+
+}  // namespace
+}  // namespace glab
