@@ -112,25 +112,31 @@ std::string Cell::label() const { return study->name + "/" + object_name() + "/"
 
 namespace {
 
-// An optimisation's evaluations and grasps (runner/optimizer.hpp): the seeds' rounds of successive halving, each
-// keeping half and at least `starts` (more when designs tie: then this is not a bound), then each start's stages.
+// An optimisation's evaluations and grasps (runner/optimizer.hpp).
 std::pair<std::size_t, std::size_t> optimize_plan(const StudyDef& s) {
-  std::size_t evaluations = 0, grasps = 0;
-  std::size_t n = static_cast<std::size_t>(s.seed_designs);
-  const std::size_t starts = static_cast<std::size_t>(s.starts);
-  for (std::size_t g : halving_rounds(s.grasps, s.seed_grasps)) {
-    evaluations += n;
-    grasps += n * g;
-    n = std::min(n, std::max(starts, (n + 1) / 2));
-  }
-  for (const auto& [g, budget] : stage_plan(s.grasps, s.stages, s.max_evaluations)) {
-    evaluations += starts * static_cast<std::size_t>(budget);
-    grasps += starts * static_cast<std::size_t>(budget) * g;
-  }
-  return {evaluations, grasps};
+  const OptimizationPlan plan = optimization_plan(optimizer_settings(s, s.grasps));
+  return {plan.evaluations, plan.grasps};
 }
 
 }  // namespace
+
+OptimizerSettings optimizer_settings(const StudyDef& st, std::size_t grasps) {
+  std::string names;
+  for (const auto& p : st.params) names += (names.empty() ? "" : ",") + p;
+  OptimizerSettings os;
+  os.parameters = parse_parameter_list(names);
+  for (const auto& [name, b] : st.bounds) set_bounds(os.parameters, name, b.first, b.second, "bounds");
+  os.seed_designs = st.seed_designs;
+  os.starts = st.starts;
+  os.max_evaluations = st.max_evaluations;
+  os.xtol = st.xtol;
+  os.seed = st.seed;
+  os.method = parse_method(st.method, "method");
+  os.grasps = grasps;
+  os.seed_grasps = st.seed_grasps;
+  os.stages = st.stages;
+  return os;
+}
 
 std::size_t Cell::planned_evaluations() const {
   const StudyDef& s = *study;

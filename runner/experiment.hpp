@@ -32,6 +32,7 @@
 #pragma once
 
 #include "report/study_kind.hpp"
+#include "runner/optimizer.hpp"
 
 #include <filesystem>
 #include <string>
@@ -93,6 +94,8 @@ struct StudyDef {
   std::vector<Floor> floors;  // a design with an index below its floor is infeasible (Q 0)
   bool family() const { return !combine.empty(); }
 };
+// An optimize study's optimiser settings, each evaluation of `grasps` grasps.
+OptimizerSettings optimizer_settings(const StudyDef& study, std::size_t grasps);
 struct Experiment {
   std::string name;
   std::filesystem::path source;  // the file

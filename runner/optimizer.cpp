@@ -101,6 +101,22 @@ std::vector<std::pair<std::size_t, int>> stage_plan(std::size_t grasps, int stag
   return plan;
 }
 
+OptimizationPlan optimization_plan(const OptimizerSettings& settings) {
+  OptimizationPlan plan;
+  std::size_t n = static_cast<std::size_t>(settings.seed_designs);
+  const std::size_t starts = static_cast<std::size_t>(settings.starts);
+  for (std::size_t g : halving_rounds(settings.grasps, settings.seed_grasps)) {
+    plan.evaluations += n;
+    plan.grasps += n * g;
+    n = std::min(n, std::max(starts, (n + 1) / 2));
+  }
+  for (const auto& [g, budget] : stage_plan(settings.grasps, settings.stages, settings.max_evaluations)) {
+    plan.evaluations += starts * static_cast<std::size_t>(budget);
+    plan.grasps += starts * static_cast<std::size_t>(budget) * g;
+  }
+  return plan;
+}
+
 FingerDesign design_at(const FingerDesign& base, const std::vector<OptimizedParameter>& parameters,
                        const std::vector<double>& x) {
   GLAB_ASSERT(x.size() == parameters.size());

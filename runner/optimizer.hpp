@@ -107,6 +107,12 @@ OptimizationResult optimize_design(const FingerDesign& base, const OptimizerSett
 std::vector<std::size_t> halving_rounds(std::size_t grasps, std::size_t seed_grasps);
 // The grasps of each coarse-to-fine stage (halved from the last, at least 1) and its share of the budget.
 std::vector<std::pair<std::size_t, int>> stage_plan(std::size_t grasps, int stages, int max_evaluations);
+// An optimisation's planned evaluations and grasps: the seeds' rounds of successive halving, each keeping half and at
+// least `starts` (more when designs tie: then this is not a bound), then each start's stages at their full budget.
+struct OptimizationPlan {
+  std::size_t evaluations = 0, grasps = 0;
+};
+OptimizationPlan optimization_plan(const OptimizerSettings& settings);
 
 // The design at normalised point x (parameters not optimised keep `base`'s values).
 FingerDesign design_at(const FingerDesign& base, const std::vector<OptimizedParameter>& parameters,

@@ -36,17 +36,6 @@ struct OptimizeArgs {
   bool json = false;
 };
 
-nlohmann::json trial_json(const Trial& t) {
-  nlohmann::json j = {{"number", t.number}, {"phase", t.phase}, {"x", t.x},
-                      {"design", design_to_json(t.design)}, {"valid", t.valid}, {"Q", t.Q},
-                      {"Q_low", t.Q_low}, {"Q_high", t.Q_high}, {"grasps", t.grasps}};
-  if (!t.valid) j["invalid_reason"] = t.invalid_reason;
-  else j["indices"] = indices_to_json(t.indices);
-  if (t.phase == "seed") j["accepted"] = t.accepted;
-  if (t.repeat_of >= 0) j["repeat_of"] = t.repeat_of;
-  return j;
-}
-
 void run(OptimizeArgs args) {
   const LoadedContext ctx = load_context(args.context);
   EvaluationSettings es = evaluation_settings(args.evaluation);
@@ -86,11 +75,10 @@ void run(OptimizeArgs args) {
     // The same seed every time: common random numbers.
     return score_of(evaluate_design(ctx.scene, g, ctx.task, with).indices, es.weights);
   };
-  const std::size_t planned = static_cast<std::size_t>(args.optimizer.seed_designs) * (args.optimizer.seed_grasps ? 2 : 1) +
-                              static_cast<std::size_t>(args.optimizer.starts * args.optimizer.max_evaluations);
+  const std::size_t planned = optimization_plan(args.optimizer).evaluations;
   double best_q = 0;
   const OptimizationResult r = optimize_design(ctx.gripper.design, args.optimizer, evaluator, [&](const Trial& t) {
-    log << trial_json(t).dump() << "\n" << std::flush;
+    log << trial_json(t, true).dump() << "\n" << std::flush;
     best_q = std::max(best_q, t.Q);
     if (tty) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -127,8 +115,8 @@ void run(OptimizeArgs args) {
                             {"evaluations", r.trials.size()},
                             {"grasps_simulated", grasps_simulated},
                             {"seconds", seconds},
-                            {"start", trial_json(r.best_seed)},
-                            {"best", trial_json(r.best)},
+                            {"start", trial_json(r.best_seed, true)},
+                            {"best", trial_json(r.best, true)},
                             {"improvement", r.best.Q - r.best_seed.Q}};
   {
     std::ofstream file(dir / "summary.json");

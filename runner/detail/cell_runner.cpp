@@ -22,24 +22,6 @@ using nlohmann::json;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-OptimizerSettings optimizer_settings(const StudyDef& st, std::size_t grasps) {
-  std::string names;
-  for (const auto& p : st.params) names += (names.empty() ? "" : ",") + p;
-  OptimizerSettings os;
-  os.parameters = parse_parameter_list(names);
-  for (const auto& [name, b] : st.bounds) set_bounds(os.parameters, name, b.first, b.second, "bounds");
-  os.seed_designs = st.seed_designs;
-  os.starts = st.starts;
-  os.max_evaluations = st.max_evaluations;
-  os.xtol = st.xtol;
-  os.seed = st.seed;
-  os.method = parse_method(st.method, "method");
-  os.grasps = grasps;
-  os.seed_grasps = st.seed_grasps;
-  os.stages = st.stages;
-  return os;
-}
-
 // The first floor of `member` its indices break, as "S 0.62 < 0.7 (floor on rotorcap/side)", or "".
 std::string floor_broken(const StudyDef& st, const std::string& member, const Indices& x) {
   for (const StudyDef::Floor& f : st.floors) {
@@ -54,22 +36,6 @@ std::string floor_broken(const StudyDef& st, const std::string& member, const In
     }
   }
   return "";
-}
-
-json trial_label(const Trial& t) {
-  json j = {{"number", t.number}, {"phase", t.phase}, {"x", t.x}, {"valid", t.valid}, {"Q", t.Q},
-            {"Q_low", t.Q_low}, {"Q_high", t.Q_high}, {"grasps", t.grasps}};
-  if (t.phase == "seed") j["accepted"] = t.accepted;
-  if (t.repeat_of >= 0) j["repeat_of"] = t.repeat_of;
-  if (!t.valid) j["invalid_reason"] = t.invalid_reason;
-  if (!t.infeasible.empty()) j["infeasible"] = t.infeasible;
-  return j;
-}
-
-json trial_json(const Trial& t) {
-  json j = trial_label(t);
-  j["design"] = design_to_json(t.design);
-  return j;
 }
 
 struct Evaluated {
@@ -280,7 +246,7 @@ class CellRunner {
           if (t.repeat_of >= 0 || !t.valid) advance(t.grasps);
           evaluations.push_back({trial_key(t), trial_label(t)});
         });
-    return {{"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed)}, {"best", trial_json(r.best)},
+    return {{"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed, false)}, {"best", trial_json(r.best, false)},
             {"improvement", r.best.Q - r.best_seed.Q}, {"start_fingers", fingers(r.best_seed.design)},
             {"best_fingers", fingers(r.best.design)}};
   }
@@ -374,7 +340,7 @@ json optimize_family(const Cell& c, std::vector<std::unique_ptr<CellRunner>>& ru
                        {"best", indices_to_json(best.indices)}, {"start", indices_to_json(start.indices)}});
   }
   return {{"family", true}, {"combine", st.combine}, {"members", members},
-          {"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed)}, {"best", trial_json(r.best)},
+          {"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed, false)}, {"best", trial_json(r.best, false)},
           {"improvement", r.best.Q - r.best_seed.Q}, {"start_fingers", runners.front()->fingers(r.best_seed.design)},
           {"best_fingers", runners.front()->fingers(r.best.design)}};
 }

@@ -209,4 +209,21 @@ std::vector<StoredKeyframes> stored_keyframes(int round, const std::vector<Repre
   return v;
 }
 
+nlohmann::json trial_label(const Trial& t) {
+  nlohmann::json j = {{"number", t.number}, {"phase", t.phase}, {"x", t.x}, {"valid", t.valid}, {"Q", t.Q},
+                      {"Q_low", t.Q_low}, {"Q_high", t.Q_high}, {"grasps", t.grasps}};
+  if (t.phase == "seed") j["accepted"] = t.accepted;
+  if (t.repeat_of >= 0) j["repeat_of"] = t.repeat_of;
+  if (!t.valid) j["invalid_reason"] = t.invalid_reason;
+  if (!t.infeasible.empty()) j["infeasible"] = t.infeasible;
+  return j;
+}
+
+nlohmann::json trial_json(const Trial& t, bool indices) {
+  nlohmann::json j = trial_label(t);
+  j["design"] = design_to_json(t.design);
+  if (indices && t.valid) j["indices"] = indices_to_json(t.indices);
+  return j;
+}
+
 }  // namespace glab

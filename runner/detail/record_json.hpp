@@ -6,6 +6,7 @@
 #include <string>
 
 #include "report/results_db.hpp"
+#include "runner/optimizer.hpp"
 #include "sim/evaluation.hpp"
 
 namespace glab {
@@ -18,6 +19,11 @@ nlohmann::json evaluation_to_json(const Evaluation& e, bool records);
 // neighbour displacement, slip, wrench quality, end reason) and every scalar of the indices (not the pose models).
 GraspRecord record_from_json(const nlohmann::json& j);
 Indices indices_from_json(const nlohmann::json& j);
+// An optimiser's trial: its number, phase, point, Q with its interval, grasps and standing (valid, accepted, a repeat,
+// infeasible), as a cell's evaluation label; trial_json adds the design and, with `indices`, a valid trial's indices
+// (the optimize command's evaluations.jsonl and summary.json).
+nlohmann::json trial_label(const Trial& t);
+nlohmann::json trial_json(const Trial& t, bool indices);
 // A few lines for people: each index with its interval.
 std::string indices_summary(const Indices& x);
 

@@ -218,6 +218,18 @@ TEST(Optimizer, HalvingRoundsDoubleUpToTheFullCountAndStagesShareTheBudget) {
   using P = std::vector<std::pair<std::size_t, int>>;
   EXPECT_EQ(stage_plan(200, 3, 40), (P{{50, 13}, {100, 13}, {200, 14}}));
   EXPECT_EQ(stage_plan(200, 1, 40), (P{{200, 40}}));
+  // 10 seeds at 50, 100, 200 grasps keeping 5 then 3 (at least `starts`), then 3 starts of 13 + 13 + 14 evaluations
+  // at 50, 100 and 200: counted by hand.
+  OptimizerSettings s;
+  s.seed_designs = 10;
+  s.starts = 3;
+  s.grasps = 200;
+  s.seed_grasps = 50;
+  s.stages = 3;
+  s.max_evaluations = 40;
+  const OptimizationPlan plan = optimization_plan(s);
+  EXPECT_EQ(plan.evaluations, 10u + 5 + 3 + 3 * 40);
+  EXPECT_EQ(plan.grasps, 10u * 50 + 5 * 100 + 3 * 200 + 3 * (13 * 50 + 13 * 100 + 14 * 200));
 }
 
 TEST(Optimizer, StagesDoubleTheGraspsToTheFullCountWithinTheBudget) {
