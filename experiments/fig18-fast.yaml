@@ -1,8 +1,9 @@
 # Paper Fig. 18's study (experiments/fig18.yaml: G = 100 seed designs, three starts, 40 evaluations a run, 200 grasps)
 # at a fraction of the grasps: the seeds by successive halving from 50 grasps (50, 100, 200; the half with the highest
 # upper bounds of Q goes on each round, and every design tied with them), and each Nelder-Mead run in three
-# coarse-to-fine stages of 50, 100 and 200 grasps. Halving starts at 50 because below it this objective's A is 0 for
-# nearly every design (no pose model yet), so a round could not rank them. docs/performance.md has the measurements.
+# coarse-to-fine stages of 22, 11 and 7 evaluations at 50, 100 and 200 grasps. Halving starts at 50 because below it
+# this objective's A is 0 for nearly every design (no pose family yet), so a round could not rank them. About 24,800
+# grasps, 10 minutes on 2 cores; docs/performance.md has the measurements.
 name: fig18-fast
 seed: 1
 grasps: 200

@@ -488,14 +488,16 @@ std::string ResultsDb::experiment_named(const std::string& wanted) const {
 }
 
 std::string ResultsDb::results_digest() const {
-  std::string all;
+  // Streamed row by row (memory stays bounded however large the database): the hash of the rows' texts, each field
+  // ended by 0x1f, each row by 0x1e and each table by 0x1d.
+  ContentHasher all;
   auto add = [&](const char* sql, int columns) {
     Statement s(db_, sql);
     while (s.step()) {
-      for (int c = 0; c < columns; ++c) all += s.text(c) + '\x1f';
-      all += '\x1e';
+      for (int c = 0; c < columns; ++c) all.add(s.text(c)).add("\x1f");
+      all.add("\x1e");
     }
-    all += '\x1d';
+    all.add("\x1d");
   };
   add("SELECT key, experiment, ordinal, kind, study, object, task, design, definition, result FROM cells ORDER BY key",
       10);
@@ -505,7 +507,7 @@ std::string ResultsDb::results_digest() const {
   add("SELECT evaluation, round, position, outcome, record FROM grasps ORDER BY evaluation, round, position", 5);
   add("SELECT evaluation, round, position, outcome, layout, hex(frames) FROM keyframes "
       "ORDER BY evaluation, round, position", 6);
-  return content_hash(all);
+  return all.digest().hex();
 }
 
 void ResultsDb::merge_from(const std::filesystem::path& other) {

@@ -92,12 +92,15 @@ std::vector<std::size_t> halving_rounds(std::size_t grasps, std::size_t seed_gra
 }
 
 std::vector<std::pair<std::size_t, int>> stage_plan(std::size_t grasps, int stages, int max_evaluations) {
-  GLAB_ASSERT(stages >= 1 && grasps >= 1);
+  GLAB_ASSERT(stages >= 1 && stages < 31 && grasps >= 1);
   std::vector<std::pair<std::size_t, int>> plan;
-  const int share = max_evaluations / stages;
-  for (int st = 0; st < stages; ++st)
-    plan.push_back({std::max<std::size_t>(1, grasps >> (stages - 1 - st)),
-                    st + 1 < stages ? share : max_evaluations - share * (stages - 1)});
+  const int weights = (1 << stages) - 1;  // stage st weighs 2^(stages - 1 - st): the sum of them all
+  int used = 0;
+  for (int st = 0; st < stages; ++st) {
+    const int budget = st + 1 < stages ? max_evaluations * (1 << (stages - 1 - st)) / weights : max_evaluations - used;
+    plan.push_back({std::max<std::size_t>(1, grasps >> (stages - 1 - st)), budget});
+    used += budget;
+  }
   return plan;
 }
 

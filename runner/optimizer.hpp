@@ -105,7 +105,10 @@ OptimizationResult optimize_design(const FingerDesign& base, const OptimizerSett
 // The grasps of successive halving's rounds: ceil(grasps / 2^k) for k from the largest whose count is at least
 // seed_grasps down to 0 (just {grasps} when seed_grasps is 0 or not below it).
 std::vector<std::size_t> halving_rounds(std::size_t grasps, std::size_t seed_grasps);
-// The grasps of each coarse-to-fine stage (halved from the last, at least 1) and its share of the budget.
+// The grasps of each coarse-to-fine stage (halved from the last, at least 1) and its budget: in proportion to
+// 2^(stages - 1 - stage), so that every stage spends about the same grasps (as halving's rounds do) and the cheap
+// stages take most of the evaluations; the last, full-count stage takes the remainder. 40 evaluations at 200 grasps
+// in 3 stages: 22 at 50, 11 at 100, 7 at 200.
 std::vector<std::pair<std::size_t, int>> stage_plan(std::size_t grasps, int stages, int max_evaluations);
 // An optimisation's planned evaluations and grasps: the seeds' rounds of successive halving, each keeping half and at
 // least `starts` (more when designs tie: then this is not a bound), then each start's stages at their full budget.

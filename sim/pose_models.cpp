@@ -41,6 +41,11 @@ double tolerance_distance2(const PoseModel& m, const Eigen::Isometry3d& X, const
 // The kernel: Gaussian, its widths position_tolerance and angle_tolerance.
 double log_kernel(double distance2) { return -distance2 / 2; }
 
+// The kernel of model m at pose X.
+double kernel_at(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s) {
+  return std::exp(log_kernel(tolerance_distance2(m, X, s)));
+}
+
 // A model through after-pose i, turning with after-pose k (or the fixed pose i when they hardly differ in rotation).
 PoseModel model_from(const Eigen::Isometry3d& Xi, const Eigen::Isometry3d& Xk, const AlignmentSettings& s) {
   PoseModel m;
@@ -156,7 +161,7 @@ void mean_shift(std::vector<PoseModel>& models, const std::vector<Eigen::Isometr
   for (PoseModel& m : models)
     for (int step = 0; step < steps; ++step) {
       for (std::size_t i = 0; i < after.size(); ++i)
-        w[i] = multiplicity[i] == 0 ? 0.0 : multiplicity[i] * std::exp(log_kernel(tolerance_distance2(m, after[i], s)));
+        w[i] = multiplicity[i] == 0 ? 0.0 : multiplicity[i] * kernel_at(m, after[i], s);
       move_to_mean(m, w, after);
     }
 }
@@ -166,7 +171,7 @@ double mass_at(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after, 
                const AlignmentSettings& s) {
   double mass = 0;
   for (std::size_t i = 0; i < after.size(); ++i)
-    if (multiplicity[i] != 0) mass += multiplicity[i] * std::exp(log_kernel(tolerance_distance2(m, after[i], s)));
+    if (multiplicity[i] != 0) mass += multiplicity[i] * kernel_at(m, after[i], s);
   return mass;
 }
 
@@ -199,13 +204,14 @@ void merge_modes(std::vector<PoseModel>& models, const std::vector<Eigen::Isomet
 
 // Memberships r[j][i] (times the pose's multiplicity) of pose i in family j: the families' kernels and the
 // background's, in proportion to their shares, which a few EM steps estimate. Sets each family's share and weight.
-std::vector<std::vector<double>> memberships(std::vector<PoseModel>& models, const std::vector<Eigen::Isometry3d>& after,
+std::vector<std::vector<double>> memberships(std::vector<PoseModel>& models,
+                                             const std::vector<Eigen::Isometry3d>& after,
                                              const std::vector<double>& multiplicity, const AlignmentSettings& s) {
   const std::size_t k = models.size();
   std::vector<std::vector<double>> kernels(k, std::vector<double>(after.size()));
   for (std::size_t j = 0; j < k; ++j)
     for (std::size_t i = 0; i < after.size(); ++i)
-      kernels[j][i] = std::exp(log_kernel(tolerance_distance2(models[j], after[i], s)));
+      kernels[j][i] = kernel_at(models[j], after[i], s);
   double n = 0;
   for (double m : multiplicity) n += m;
   std::vector<double> share(k + 1, 1.0 / static_cast<double>(k + 1));  // the last: the background's
@@ -271,7 +277,8 @@ std::vector<PoseModel> fit(std::vector<PoseModel> models, const std::vector<Eige
     m.rms_after = std::sqrt(sq_after / std::max(w - 1, w / 2));
     m.alignment = m.rms_before > 0 ? std::max(0.0, 1 - m.rms_after / m.rms_before) : 0.0;
   }
-  std::stable_sort(models.begin(), models.end(), [](const PoseModel& a, const PoseModel& b) { return a.weight > b.weight; });
+  std::stable_sort(models.begin(), models.end(),
+                   [](const PoseModel& a, const PoseModel& b) { return a.weight > b.weight; });
   return models;
 }
 

@@ -121,6 +121,9 @@ add_executable(planning_bench bench/planning_bench.cpp)
 target_link_libraries(planning_bench PRIVATE sim gripperlab_warnings)
 add_executable(alignment_bench bench/alignment_bench.cpp)
 target_link_libraries(alignment_bench PRIVATE sim gripperlab_warnings)
+find_package(SQLite3 REQUIRED)
+add_executable(results_scale_bench bench/results_scale_bench.cpp)
+target_link_libraries(results_scale_bench PRIVATE report SQLite::SQLite3 gripperlab_warnings)
 
 # Integration test on a real one-machine Slurm cluster (tests/slurm/slurm_cluster_test.sh): shards as a job array,
 # the dependent merge, and the merged database against a single-process run. Skipped (exit 77) without root or

@@ -6,6 +6,7 @@
 #include "geometry/objects.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
+#include "runner/optimizer.hpp"
 #include "runner/detail/yaml_map.hpp"
 #include "sim/evaluation.hpp"
 
@@ -59,7 +60,10 @@ json study_json(const StudyDef& s) {
     // Written only when not the default, so that the cells of earlier experiment files keep their keys.
     if (s.method != "nelder-mead") j["method"] = s.method;
     if (s.seed_grasps > 0) j["seed_grasps"] = s.seed_grasps;
-    if (s.stages > 1) j["stages"] = s.stages;
+    if (s.stages > 1) {  // the plan itself, so that a change of the rule that splits the budget is a new key
+      j["stages"] = s.stages;
+      j["stage_plan"] = stage_plan(s.grasps, s.stages, s.max_evaluations);
+    }
     if (s.family()) {
       j["combine"] = s.combine;
       for (const auto& [member, w] : s.cell_weights) j["cell_weights"][member] = w;

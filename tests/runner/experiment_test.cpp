@@ -74,9 +74,10 @@ std::string with(const std::string& from, const std::string& to);
 TEST(Experiment, AnOptimisationPlansItsHalvingRoundsAndStages) {
   const Experiment e = parse(with("max_evaluations: 5}", "max_evaluations: 6, seed_grasps: 5, stages: 2}"));
   const Cell c = expand_cells(e).back();
-  // Seeds: 4 at 5 grasps, 2 at 10, 2 at 20 (at least `starts` go on); then 2 starts x (3 at 10 grasps + 3 at 20).
-  EXPECT_EQ(c.planned_evaluations(), 4u + 2 + 2 + 2 * (3 + 3));
-  EXPECT_EQ(c.planned_grasps(), 4u * 5 + 2 * 10 + 2 * 20 + 2 * (3 * 10 + 3 * 20));
+  // Seeds: 4 at 5 grasps, 2 at 10, 2 at 20 (at least `starts` go on); then 2 starts x (4 at 10 grasps + 2 at 20: the
+  // budget of 6 split 2 : 1).
+  EXPECT_EQ(c.planned_evaluations(), 4u + 2 + 2 + 2 * (4 + 2));
+  EXPECT_EQ(c.planned_grasps(), 4u * 5 + 2 * 10 + 2 * 20 + 2 * (4 * 10 + 2 * 20));
 }
 
 std::string with(const std::string& from, const std::string& to) {

@@ -216,9 +216,12 @@ TEST(Optimizer, HalvingRoundsDoubleUpToTheFullCountAndStagesShareTheBudget) {
   EXPECT_EQ(halving_rounds(5, 100), (V{5}));
   EXPECT_EQ(halving_rounds(3, 1), (V{2, 3}));  // never a round of fewer grasps than 2^k allows
   using P = std::vector<std::pair<std::size_t, int>>;
-  EXPECT_EQ(stage_plan(200, 3, 40), (P{{50, 13}, {100, 13}, {200, 14}}));
+  // Budgets in proportion to 4 : 2 : 1 (floored; the last stage takes the rest): every stage about 1,100 grasps.
+  EXPECT_EQ(stage_plan(200, 3, 40), (P{{50, 22}, {100, 11}, {200, 7}}));
   EXPECT_EQ(stage_plan(200, 1, 40), (P{{200, 40}}));
-  // 10 seeds at 50, 100, 200 grasps keeping 5 then 3 (at least `starts`), then 3 starts of 13 + 13 + 14 evaluations
+  EXPECT_EQ(stage_plan(80, 2, 4), (P{{40, 2}, {80, 2}}));
+  EXPECT_EQ(stage_plan(200, 3, 3), (P{{50, 1}, {100, 0}, {200, 2}}));  // a stage of no budget is skipped
+  // 10 seeds at 50, 100, 200 grasps keeping 5 then 3 (at least `starts`), then 3 starts of 22 + 11 + 7 evaluations
   // at 50, 100 and 200: counted by hand.
   OptimizerSettings s;
   s.seed_designs = 10;
@@ -229,7 +232,7 @@ TEST(Optimizer, HalvingRoundsDoubleUpToTheFullCountAndStagesShareTheBudget) {
   s.max_evaluations = 40;
   const OptimizationPlan plan = optimization_plan(s);
   EXPECT_EQ(plan.evaluations, 10u + 5 + 3 + 3 * 40);
-  EXPECT_EQ(plan.grasps, 10u * 50 + 5 * 100 + 3 * 200 + 3 * (13 * 50 + 13 * 100 + 14 * 200));
+  EXPECT_EQ(plan.grasps, 10u * 50 + 5 * 100 + 3 * 200 + 3 * (22 * 50 + 11 * 100 + 7 * 200));
 }
 
 TEST(Optimizer, StagesDoubleTheGraspsToTheFullCountWithinTheBudget) {
@@ -248,9 +251,9 @@ TEST(Optimizer, StagesDoubleTheGraspsToTheFullCountWithinTheBudget) {
       ++per_stage[t.grasps];
     }
   EXPECT_TRUE(std::is_sorted(grasps.begin(), grasps.end()));
-  EXPECT_LE(per_stage[20], 10);
-  EXPECT_LE(per_stage[40], 10);
-  EXPECT_LE(per_stage[80], 11);
+  EXPECT_LE(per_stage[20], 17);  // stage_plan(80, 3, 31): 17, 8, 6
+  EXPECT_LE(per_stage[40], 8);
+  EXPECT_LE(per_stage[80], 6);
   EXPECT_GT(per_stage[80], 0);
   EXPECT_EQ(r.best.grasps, 80u);
   EXPECT_GT(r.best.Q, 0.99);

@@ -1,0 +1,151 @@
+// Grows a results database to a given size without simulating, for the scale benchmark of the results database
+// (tests/bench/run_results_scale_bench.sh): it copies a template run's database and adds clones of its cells, each
+// evaluation with `grasps` target records cycled from the template's (and perturbed and swept records in the
+// template's proportions), all through the database API. Clone k of a cell gets keys derived from (key, k), so
+// clones of one copy number written into different files (shards) merge without conflict, and the same copy
+// number always gives the same rows.
+//
+// Usage: results_scale_bench TEMPLATE OUT EVALUATIONS GRASPS [SHARD SHARDS] [VARIANT]
+//   TEMPLATE     a results.sqlite written by `gripperlab run`
+//   OUT          the database to write (replaced)
+//   EVALUATIONS  evaluations to add, about (whole copies of the template's cells)
+//   GRASPS       target records an evaluation
+//   SHARD/SHARDS only copies k with k % SHARDS == SHARD (default 0 1: all)
+//   VARIANT      shifts which template record each grasp takes (a second database for `compare`); default 0
+// Prints one line: the copies, evaluations, grasps and cells written, the file's size and the time taken.
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "geometry/content_hash.hpp"
+#include "report/results_db.hpp"
+
+namespace {
+
+using namespace glab;
+
+struct TemplateCell {
+  StoredCell cell;
+  std::vector<CellEvaluation> evaluations;
+};
+
+// A consistent copy of the template (its WAL folded in), written by SQLite itself.
+void copy_database(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::filesystem::remove(to);
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(from.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    std::fprintf(stderr, "%s: cannot open\n", from.c_str());
+    std::exit(1);
+  }
+  const std::string sql = "VACUUM INTO '" + to.string() + "'";
+  char* error = nullptr;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+    std::fprintf(stderr, "%s: %s\n", to.c_str(), error ? error : "VACUUM INTO failed");
+    std::exit(1);
+  }
+  sqlite3_close(db);
+}
+
+// `count` records of one round cycled from `from`, starting `shift` records in, at positions 0..count-1.
+void cycle_round(const std::vector<StoredGrasp>& from, std::size_t count, std::size_t shift,
+                 std::vector<StoredGrasp>& out) {
+  for (std::size_t i = 0; i < count && !from.empty(); ++i) {
+    StoredGrasp g = from[(i + shift) % from.size()];
+    g.position = static_cast<int>(i);
+    out.push_back(std::move(g));
+  }
+}
+
+std::string clone_key(const std::string& key, std::size_t copy) {
+  return content_hash(key + "/" + std::to_string(copy));
+}
+
+struct Written {
+  std::size_t copies = 0, of = 0, evaluations = 0, grasps = 0, cells = 0;
+};
+
+// Adds the clones of `db`'s experiment's cells (see the top of the file) and lists every copy's cells as the
+// experiment's expansion, as a shard of a real run lists its whole expansion.
+Written grow(ResultsDb& db, std::size_t evaluations, std::size_t grasps, std::size_t shard, std::size_t shards,
+             std::size_t variant) {
+  const std::string experiment = db.experiment_named("");
+  std::vector<TemplateCell> cells;
+  std::size_t per_copy = 0;
+  for (const std::string& key : db.experiment_cells(experiment)) {
+    TemplateCell t{*db.cell(key), db.cell_evaluations(key)};
+    per_copy += t.evaluations.size();
+    cells.push_back(std::move(t));
+  }
+  if (per_copy == 0) {
+    std::fprintf(stderr, "%s: the template's experiment has no evaluations\n", db.path().c_str());
+    std::exit(1);
+  }
+  Written w;
+  w.of = (evaluations + per_copy - 1) / per_copy;
+  std::vector<std::string> keys;
+  for (std::size_t copy = 0; copy < w.of; ++copy)
+    for (const TemplateCell& t : cells) keys.push_back(clone_key(t.cell.key, copy));
+  for (std::size_t copy = shard; copy < w.of; copy += shards) {
+    ++w.copies;
+    for (const TemplateCell& t : cells) {
+      std::vector<CellEvaluation> labels;
+      for (const CellEvaluation& ce : t.evaluations) {
+        StoredEvaluation e = *db.evaluation(ce.evaluation);
+        const std::vector<StoredGrasp> stored = db.grasps(e.key);
+        std::vector<StoredGrasp> rounds[3];
+        for (const StoredGrasp& g : stored) rounds[std::clamp(g.round, 0, 2)].push_back(g);
+        // Each round grows by the factor that brings the first (or the only) one to `grasps`.
+        const std::size_t base = std::max<std::size_t>(1, !rounds[0].empty() ? rounds[0].size() : stored.size());
+        std::vector<StoredGrasp> records;
+        for (const auto& round : rounds)
+          cycle_round(round, (round.size() * grasps + base - 1) / base, copy + variant, records);
+        e.key = clone_key(e.key, copy);
+        db.put_evaluation(e, records, db.keyframes(ce.evaluation));
+        labels.push_back({e.key, ce.label});
+        ++w.evaluations;
+        w.grasps += records.size();
+      }
+      StoredCell c = t.cell;
+      c.key = clone_key(c.key, copy);
+      db.put_cell(c, labels);
+      ++w.cells;
+    }
+  }
+  db.put_experiment(experiment, db.experiment_text(experiment), keys);
+  return w;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5 && argc != 7 && argc != 8) {
+    std::fprintf(stderr, "usage: %s TEMPLATE OUT EVALUATIONS GRASPS [SHARD SHARDS] [VARIANT]\n", argv[0]);
+    return 2;
+  }
+  const std::filesystem::path template_file = argv[1], out_file = argv[2];
+  const std::size_t evaluations = std::stoul(argv[3]), grasps = std::stoul(argv[4]);
+  const std::size_t shard = argc >= 7 ? std::stoul(argv[5]) : 0, shards = argc >= 7 ? std::stoul(argv[6]) : 1;
+  const std::size_t variant = argc == 8 ? std::stoul(argv[7]) : 0;
+  if (shards == 0 || shard >= shards) {
+    std::fprintf(stderr, "SHARD %zu of SHARDS %zu: rule: 0 <= SHARD < SHARDS\n", shard, shards);
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  copy_database(template_file, out_file);
+  Written w;
+  {
+    ResultsDb db(out_file);
+    w = grow(db, evaluations, grasps, shard, shards, variant);
+  }  // closed: the WAL is checkpointed into the file
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("copies=%zu of %zu evaluations=%zu grasps=%zu cells=%zu bytes=%ju seconds=%.1f\n", w.copies, w.of,
+              w.evaluations, w.grasps, w.cells, static_cast<std::uintmax_t>(std::filesystem::file_size(out_file)),
+              seconds);
+  return 0;
+}
