@@ -71,6 +71,7 @@ Evaluation evaluate_design(const Scene& scene, const Gripper& gripper, const Tas
   in.alignment = s.alignment;
   in.alignment.seed = s.seed;
   in.seed = s.seed;
+  in.threads = s.threads;
   e.indices = compute_indices(in, s.weights);
   e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return e;

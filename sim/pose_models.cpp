@@ -238,11 +238,44 @@ std::vector<std::vector<double>> memberships(std::vector<PoseModel>& models,
   return r;
 }
 
-// Mean shift from `models`, one model a mode, the memberships, and each family's alignment; families of a summed
-// membership below min_members go.
-std::vector<PoseModel> fit(std::vector<PoseModel> models, const std::vector<Eigen::Isometry3d>& before,
-                           const std::vector<Eigen::Isometry3d>& after, const std::vector<double>& multiplicity,
-                           const AlignmentSettings& s, int steps) {
+// A family's alignment from its summed membership W, and the summed squared distances of its members after (Sa) and
+// before (Sb) the grasp: a_j = max(0, 1 - R), R = rms_after / rms_before. rms_after divides by W - 1: the centre is
+// (near) the members' own mean after the grasp, which takes one degree of freedom from their scatter about it
+// (Bessel); without it a family of n poses reads (1 - a_j) / 2n too well aligned. The before poses played no part
+// in placing it. Also the derivatives of g = W a_j by W, Sa and Sb, for A's error.
+struct FamilyScatter {
+  double rms_before = 0, rms_after = 0, alignment = 0;
+  double dg_dW = 0, dg_dSa = 0, dg_dSb = 0;
+};
+
+FamilyScatter family_scatter(double W, double Sa, double Sb) {
+  FamilyScatter f;
+  W = std::max(W, std::numeric_limits<double>::min());
+  const bool bessel = W - 1 > W / 2;
+  const double dof = bessel ? W - 1 : W / 2;
+  f.rms_before = std::sqrt(Sb / W);
+  f.rms_after = std::sqrt(Sa / dof);
+  if (!(f.rms_before > 0)) return f;
+  const double R = f.rms_after / f.rms_before;
+  if (!(R < 1) || !(Sa > 0)) {  // a_j = 0 (clamped), or 1 with nothing to vary
+    f.alignment = R < 1 ? 1.0 : 0.0;
+    return f;
+  }
+  f.alignment = 1 - R;
+  const double dR_dW = R * (1 / (2 * W) - 1 / (2 * (bessel ? dof : W)));
+  f.dg_dW = (1 - R) - W * dR_dW;
+  f.dg_dSa = -W * R / (2 * Sa);
+  f.dg_dSb = W * R / (2 * Sb);
+  return f;
+}
+
+// Mean shift from `models`, one model a mode, the memberships, each family's alignment, and A's standard error by
+// the infinitesimal jackknife: with the centres and memberships held, u_i = dA/dm_i is pose i's influence on A, and
+// the error is the spread of the u_i over the poses (counted by multiplicity). Families of a summed membership below
+// min_members go.
+PoseFit fit(std::vector<PoseModel> models, const std::vector<Eigen::Isometry3d>& before,
+            const std::vector<Eigen::Isometry3d>& after, const std::vector<double>& multiplicity,
+            const AlignmentSettings& s, int steps) {
   const bool desired = s.desired_X_GO.has_value();
   if (!desired) {
     mean_shift(models, after, multiplicity, s, steps);
@@ -258,28 +291,41 @@ std::vector<PoseModel> fit(std::vector<PoseModel> models, const std::vector<Eige
       r = memberships(models, after, multiplicity, s);
     }
   }
+  double n = 0;
+  for (double m : multiplicity) n += m;
+  std::vector<double> u(after.size(), 0.0), da2(after.size()), db2(after.size());
   for (std::size_t j = 0; j < models.size(); ++j) {
     PoseModel& m = models[j];
-    double sq_before = 0, sq_after = 0;
+    double Sb = 0, Sa = 0;
     m.members.clear();
     for (std::size_t i = 0; i < after.size(); ++i) {
       const double w = r[j][i];
       if (w == 0) continue;
-      sq_before += w * std::pow(pose_model_distance(m, before[i], s), 2);
-      sq_after += w * std::pow(pose_model_distance(m, after[i], s), 2);
+      db2[i] = std::pow(pose_model_distance(m, before[i], s), 2);
+      da2[i] = std::pow(pose_model_distance(m, after[i], s), 2);
+      Sb += w * db2[i];
+      Sa += w * da2[i];
       if (w >= 0.5 * multiplicity[i]) m.members.push_back(i);
     }
-    const double w = std::max(m.weight, std::numeric_limits<double>::min());
-    m.rms_before = std::sqrt(sq_before / w);
-    // The centre is (near) the members' own mean after the grasp, which takes one degree of freedom from their
-    // scatter about it (Bessel): without the correction a family of n poses reads (1 - a_j) / 2n too well aligned.
-    // The before poses played no part in placing it.
-    m.rms_after = std::sqrt(sq_after / std::max(w - 1, w / 2));
-    m.alignment = m.rms_before > 0 ? std::max(0.0, 1 - m.rms_after / m.rms_before) : 0.0;
+    const FamilyScatter f = family_scatter(m.weight, Sa, Sb);
+    m.rms_before = f.rms_before;
+    m.rms_after = f.rms_after;
+    m.alignment = f.alignment;
+    for (std::size_t i = 0; i < after.size(); ++i)
+      if (r[j][i] != 0) u[i] += r[j][i] / multiplicity[i] * (f.dg_dW + da2[i] * f.dg_dSa + db2[i] * f.dg_dSb);
   }
   std::stable_sort(models.begin(), models.end(),
                    [](const PoseModel& a, const PoseModel& b) { return a.weight > b.weight; });
-  return models;
+  PoseFit result;
+  result.alignment = alignment_index(models, n);
+  // dA/dm_i = (sum_j dg_j/dm_i - A) / n; its spread over the resampled poses.
+  double mean = 0, var = 0;
+  for (std::size_t i = 0; i < u.size(); ++i) mean += multiplicity[i] * (u[i] - result.alignment) / n;
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (multiplicity[i] != 0) var += multiplicity[i] * std::pow((u[i] - result.alignment) / n - mean / n, 2);
+  result.standard_error = std::sqrt(var);
+  result.models = std::move(models);
+  return result;
 }
 
 }  // namespace
@@ -290,8 +336,8 @@ double pose_model_distance(const PoseModel& m, const Eigen::Isometry3d& X, const
   return std::hypot(o.position / s.position_scale, o.angle / s.angle_scale);
 }
 
-std::vector<PoseModel> find_pose_models(const std::vector<Eigen::Isometry3d>& before,
-                                        const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s) {
+PoseFit find_pose_models(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after,
+                         const AlignmentSettings& s) {
   GLAB_ASSERT(before.size() == after.size());
   if (after.empty()) return {};
   std::vector<PoseModel> seeds;
@@ -310,10 +356,9 @@ std::vector<PoseModel> find_pose_models(const std::vector<Eigen::Isometry3d>& be
   return fit(std::move(seeds), before, after, std::vector<double>(after.size(), 1.0), s, s.fit_iterations);
 }
 
-std::vector<PoseModel> refit_pose_models(const std::vector<PoseModel>& fitted,
-                                         const std::vector<Eigen::Isometry3d>& before,
-                                         const std::vector<Eigen::Isometry3d>& after,
-                                         const std::vector<double>& multiplicity, const AlignmentSettings& s) {
+PoseFit refit_pose_models(const std::vector<PoseModel>& fitted, const std::vector<Eigen::Isometry3d>& before,
+                          const std::vector<Eigen::Isometry3d>& after, const std::vector<double>& multiplicity,
+                          const AlignmentSettings& s) {
   GLAB_ASSERT(before.size() == after.size() && multiplicity.size() == after.size());
   return fit(fitted, before, after, multiplicity, s, s.refit_iterations);
 }

@@ -55,16 +55,23 @@ struct PoseModel {
 double pose_model_distance(const PoseModel& model, const Eigen::Isometry3d& X_GO, const AlignmentSettings& s,
                            bool* within = nullptr);
 
-// The families of `after` (with the matching `before`), largest first.
-std::vector<PoseModel> find_pose_models(const std::vector<Eigen::Isometry3d>& before,
-                                        const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s);
+// A fit: the families, largest first, A over them, and A's standard error by the infinitesimal jackknife (the
+// spread of each pose's influence on A, the families' centres and memberships held), for A's studentised bootstrap.
+struct PoseFit {
+  std::vector<PoseModel> models;
+  double alignment = 0;
+  double standard_error = 0;
+};
+
+// The families of `after` (with the matching `before`).
+PoseFit find_pose_models(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after,
+                         const AlignmentSettings& s);
 
 // The families refitted to the poses counted `multiplicity[i]` times each (a bootstrap resample): mean shift from
 // `fitted` for s.refit_iterations steps, then as find_pose_models.
-std::vector<PoseModel> refit_pose_models(const std::vector<PoseModel>& fitted,
-                                         const std::vector<Eigen::Isometry3d>& before,
-                                         const std::vector<Eigen::Isometry3d>& after,
-                                         const std::vector<double>& multiplicity, const AlignmentSettings& s);
+PoseFit refit_pose_models(const std::vector<PoseModel>& fitted, const std::vector<Eigen::Isometry3d>& before,
+                          const std::vector<Eigen::Isometry3d>& after, const std::vector<double>& multiplicity,
+                          const AlignmentSettings& s);
 
 // A = sum_j n_j a_j / poses.
 double alignment_index(const std::vector<PoseModel>& models, double poses);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
+#include "sim/parallel.hpp"
 #include "sim/random.hpp"
 
 namespace glab {
@@ -17,6 +18,55 @@ double percentile(std::vector<double> v, double q) {
   const std::size_t lo = static_cast<std::size_t>(std::floor(at));
   const std::size_t hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+// A and its interval, the studentised bootstrap (bootstrap-t). Each resample's families are refitted (mean shift from
+// the fitted modes, then the memberships), so that the interval holds the variance of the families' fit too, and each
+// resample's A is divided by its own infinitesimal-jackknife error; the quantiles of that ratio, times the sample's
+// error, bound A. The percentile interval of a ratio of scatters is too narrow at a few hundred poses
+// (docs/indices.md, "Coverage"). Draws the resamples from `rng`.
+void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
+  std::vector<Eigen::Isometry3d> before, after;
+  for (const auto& r : in.grasps)
+    if (r.outcome == Outcome::success || r.outcome == Outcome::interference) {
+      before.push_back(r.X_GO_before);
+      after.push_back(r.X_GO_after);
+    }
+  const PoseFit fitted = find_pose_models(before, after, in.alignment);
+  x.pose_models = fitted.models;
+  const std::size_t n = before.size();
+  x.A.n = n;
+  if (n == 0) return;
+  x.A.value = fitted.alignment;
+  // The resamples are drawn in order from one generator, a few per thread at a time, and refitted on any thread,
+  // each into its own slot, so the interval does not depend on the thread count.
+  const std::size_t resamples = static_cast<std::size_t>(std::max(in.bootstrap, 0));
+  const std::size_t batch = 4 * static_cast<std::size_t>(std::max(in.threads, 1));
+  std::vector<double> values(resamples), errors(resamples);
+  std::vector<std::vector<double>> multiplicity(std::min(batch, resamples), std::vector<double>(n));
+  for (std::size_t first = 0; first < resamples; first += batch) {
+    const std::size_t count = std::min(batch, resamples - first);
+    for (std::size_t b = 0; b < count; ++b) {
+      std::fill(multiplicity[b].begin(), multiplicity[b].end(), 0.0);
+      for (std::size_t k = 0; k < n; ++k) multiplicity[b][rng.next() % n] += 1;
+    }
+    parallel_for(count, in.threads, [&](std::size_t b) {
+      const PoseFit refitted = refit_pose_models(fitted.models, before, after, multiplicity[b], in.alignment);
+      values[first + b] = refitted.alignment;
+      errors[first + b] = refitted.standard_error;
+    });
+  }
+  std::vector<double> pivots;
+  for (std::size_t b = 0; b < resamples; ++b)
+    if (errors[b] > 0) pivots.push_back((values[b] - x.A.value) / errors[b]);
+  // A resample without an error (no family, or every family's a_j clamped at 0) has no pivot. When more than the
+  // tail a bound reads from lack one, or the sample has none, the pivots would mislead: the percentiles then.
+  const double error = fitted.standard_error;
+  const bool studentised = error > 0 && !values.empty() && 40 * pivots.size() >= 39 * values.size();
+  const double low = studentised ? x.A.value - error * percentile(pivots, 0.975) : percentile(values, 0.025);
+  const double high = studentised ? x.A.value - error * percentile(pivots, 0.025) : percentile(values, 0.975);
+  x.A.low = std::clamp(low, 0.0, x.A.value);
+  x.A.high = std::clamp(high, x.A.value, 1.0);
 }
 
 }  // namespace
@@ -139,31 +189,8 @@ Indices compute_indices(const IndexInputs& in, const Weights& weights) {
     x.W.high = percentile(means, 0.975);
   }
 
-  // A: pose models of the grasps that ended in success or interference.
-  std::vector<Eigen::Isometry3d> before, after;
-  for (const auto& r : in.grasps)
-    if (r.outcome == Outcome::success || r.outcome == Outcome::interference) {
-      before.push_back(r.X_GO_before);
-      after.push_back(r.X_GO_after);
-    }
-  // Its interval: the percentile bootstrap, each resample's families refitted (mean shift from the fitted modes, then
-  // the memberships), so that it holds the variance of the families' fit too.
-  x.pose_models = find_pose_models(before, after, in.alignment);
-  const std::size_t n = before.size();
-  x.A.n = n;
-  if (n > 0) {
-    x.A.value = alignment_index(x.pose_models, static_cast<double>(n));
-    std::vector<double> values;
-    std::vector<double> multiplicity(n);
-    for (int b = 0; b < in.bootstrap; ++b) {
-      std::fill(multiplicity.begin(), multiplicity.end(), 0.0);
-      for (std::size_t k = 0; k < n; ++k) multiplicity[rng.next() % n] += 1;
-      values.push_back(alignment_index(refit_pose_models(x.pose_models, before, after, multiplicity, in.alignment),
-                                       static_cast<double>(n)));
-    }
-    x.A.low = std::min(x.A.value, percentile(values, 0.025));
-    x.A.high = std::max(x.A.value, percentile(values, 0.975));
-  }
+  // A: pose families of the grasps that ended in success or interference.
+  alignment_index_of(in, rng, x);
   x.Q = objective(x, weights);
   return x;
 }

@@ -11,8 +11,8 @@
 // - A (eqs. 9-10): the share of the object's pose scatter that the grasp removed, over the pose families the
 //   grasps that ended in success or interference end in (sim/pose_models.hpp: a soft mixture, continuous in the
 //   poses). With a desired pose, the only family is that pose with its axis (the user's "stable pose").
-// - Intervals: Wilson score intervals for S, R and C; percentile bootstrap (seeded) for W and A, A's families being
-//   refitted in every resample, so that its interval holds the variance of the families' fit as well.
+// - Intervals: Wilson score intervals for S, R and C; percentile bootstrap (seeded) for W; studentised bootstrap for
+//   A, its families refitted in every resample, so that its interval holds the variance of the families' fit as well.
 // - Q = (prod q_i^w_i)^(1 / sum w_i) over the indices with w_i > 0; 0 when any of them is 0.
 #pragma once
 
@@ -51,6 +51,7 @@ struct IndexInputs {
   AlignmentSettings alignment;
   int bootstrap = 400;                 // resamples for the W and A intervals
   std::uint64_t seed = 1;
+  int threads = 1;                     // for A's resamples; the indices do not depend on it
 };
 
 struct OutcomeCounts {

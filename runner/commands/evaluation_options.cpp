@@ -25,8 +25,8 @@ void add_evaluation_options(CLI::App& cmd, EvaluationArgs& args, const std::stri
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd.add_option("--desired-pose", args.desired_pose,
-                 "Align to this pose instead of the ones found by RANSAC: the object in the gripper frame, "
-                 "x y z (m) roll pitch yaw (degrees)")
+                 "Align to this pose instead of the pose families found in the grasps: the object in the gripper "
+                 "frame, x y z (m) roll pitch yaw (degrees)")
       ->expected(6);
   cmd.add_option("--desired-axis", args.desired_axis,
                  "With --desired-pose: an axis in the gripper frame the object may turn about (x y z)")

@@ -79,7 +79,7 @@ SweepResult run_sweep(const LoadedContext& ctx, const std::vector<OffsetAxis>& a
     }
   AlignmentSettings as;
   as.min_members = 1;
-  const std::vector<PoseModel> models = find_pose_models(before, after, as);
+  const std::vector<PoseModel> models = find_pose_models(before, after, as).models;
   const PoseModel* aligned = models.empty() ? nullptr : &models.front();
   for (const PoseModel& m : models)
     for (std::size_t k : m.members)

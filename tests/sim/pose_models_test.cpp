@@ -13,7 +13,7 @@ using test::Family;
 using test::Mixture;
 
 double alignment_of(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after) {
-  return alignment_index(find_pose_models(before, after, AlignmentSettings{}), static_cast<double>(after.size()));
+  return find_pose_models(before, after, AlignmentSettings{}).alignment;
 }
 
 // Each pose moved 0.1 mm in a random direction and turned 0.1 deg about a random axis.
@@ -29,9 +29,10 @@ Eigen::Isometry3d nudged(const Eigen::Isometry3d& X, GraspRng& rng) {
 TEST(PoseModels, KnownMixturesGiveTheirKnownAlignment) {
   for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
     const Mixture m(families, 3000, 11);
-    const std::vector<PoseModel> models = find_pose_models(m.before, m.after, AlignmentSettings{});
-    EXPECT_EQ(models.size(), families.size());
-    const double A = alignment_index(models, 3000.0);
+    const PoseFit fit = find_pose_models(m.before, m.after, AlignmentSettings{});
+    EXPECT_EQ(fit.models.size(), families.size());
+    const double A = fit.alignment;
+    EXPECT_DOUBLE_EQ(A, alignment_index(fit.models, 3000.0));
     EXPECT_NEAR(A, m.drawn_alignment(), 0.02) << families.size() << " families, share " << families[0].share;
     EXPECT_NEAR(A, m.true_alignment(), 0.03);
   }
@@ -69,12 +70,14 @@ TEST(PoseModels, PosesMoved0p1MillimetreAnd0p1DegreeMoveALessThan0p02) {
 // A bootstrap resample counted once each is the sample itself: the refit stays at the fit.
 TEST(PoseModels, RefitToTheSampleItselfKeepsTheFit) {
   const Mixture m(test::two_families(), 400, 5);
-  const std::vector<PoseModel> fitted = find_pose_models(m.before, m.after, AlignmentSettings{});
-  const std::vector<PoseModel> refitted =
-      refit_pose_models(fitted, m.before, m.after, std::vector<double>(400, 1.0), AlignmentSettings{});
-  ASSERT_EQ(refitted.size(), fitted.size());
-  EXPECT_NEAR(alignment_index(refitted, 400), alignment_index(fitted, 400), 1e-6);
-  for (std::size_t j = 0; j < fitted.size(); ++j) EXPECT_NEAR(refitted[j].weight, fitted[j].weight, 1e-3);
+  const PoseFit fitted = find_pose_models(m.before, m.after, AlignmentSettings{});
+  const PoseFit refitted =
+      refit_pose_models(fitted.models, m.before, m.after, std::vector<double>(400, 1.0), AlignmentSettings{});
+  ASSERT_EQ(refitted.models.size(), fitted.models.size());
+  EXPECT_NEAR(refitted.alignment, fitted.alignment, 1e-6);
+  EXPECT_NEAR(refitted.standard_error, fitted.standard_error, 1e-6);
+  for (std::size_t j = 0; j < fitted.models.size(); ++j)
+    EXPECT_NEAR(refitted.models[j].weight, fitted.models[j].weight, 1e-3);
 }
 
 // Memberships are soft: a pose between two families shares itself between them, and no family claims more than
@@ -82,7 +85,8 @@ TEST(PoseModels, RefitToTheSampleItselfKeepsTheFit) {
 TEST(PoseModels, MembershipsSumToAtMostThePoses) {
   const Mixture m(ambiguous(), 300, 9);
   double total = 0;
-  for (const PoseModel& f : find_pose_models(m.before, m.after, AlignmentSettings{})) {
+  const PoseFit fit = find_pose_models(m.before, m.after, AlignmentSettings{});
+  for (const PoseModel& f : fit.models) {
     EXPECT_GT(f.share, 0);
     EXPECT_GE(f.alignment, 0);
     EXPECT_LE(f.alignment, 1);
@@ -90,6 +94,32 @@ TEST(PoseModels, MembershipsSumToAtMostThePoses) {
   }
   EXPECT_LE(total, 300 + 1e-9);
   EXPECT_GT(total, 0.8 * 300);  // 90 % of the poses are in the two families
+}
+
+// A's infinitesimal-jackknife error agrees with the jackknife's, which refits the families with each pose left out
+// in turn (centres and memberships free): the two estimate one spread, and differ by O(1/n) where A is smooth.
+TEST(PoseModels, StandardErrorAgreesWithTheJackknife) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
+    const std::size_t n = 80;
+    const Mixture m(families, n, 13);
+    const AlignmentSettings s;
+    const PoseFit fitted = find_pose_models(m.before, m.after, s);
+    const double error = fitted.standard_error;
+    std::vector<double> left_out;
+    double mean = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<double> multiplicity(n, 1.0);
+      multiplicity[i] = 0;
+      left_out.push_back(refit_pose_models(fitted.models, m.before, m.after, multiplicity, s).alignment);
+      mean += left_out.back() / static_cast<double>(n);
+    }
+    double sum2 = 0;
+    for (double a : left_out) sum2 += (a - mean) * (a - mean);
+    const double jackknife = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n) * sum2);
+    EXPECT_GT(error, 0);
+    EXPECT_NEAR(error / jackknife, 1.0, 0.05) << families.size() << " families, share " << families[0].share
+                                             << ": jackknife " << jackknife << ", infinitesimal " << error;
+  }
 }
 
 }  // namespace

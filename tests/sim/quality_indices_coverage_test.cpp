@@ -15,11 +15,10 @@ namespace {
 
 constexpr int kTrials = 400;
 
-void expect_coverage(int covered, const std::string& what, double least = 0.93) {
-  const double share = static_cast<double>(covered) / kTrials;
+void expect_coverage(int covered, const std::string& what) {
   std::printf("%s: covered in %d of %d\n", what.c_str(), covered, kTrials);
-  EXPECT_GE(share, least) << what << ": the interval held the true value in " << covered << " of " << kTrials;
-  EXPECT_LE(share, 0.97) << what << ": the interval held the true value in " << covered << " of " << kTrials;
+  EXPECT_GE(covered * 100, 93 * kTrials) << what << ": the interval held the true value in " << covered;
+  EXPECT_LE(covered * 100, 97 * kTrials) << what << ": the interval held the true value in " << covered;
 }
 
 bool holds(const Interval& i, double truth) { return i.low <= truth && truth <= i.high; }
@@ -76,10 +75,8 @@ TEST(QualityIndicesCoverage, BootstrapIntervalOfWCovers) {
   expect_coverage(W, "W");
 }
 
-// A, on the mixtures of pose_models_test: one family, two families, a family in uniform scatter. Its percentile
-// interval covers about 93.5 %, short of 95 % (2,000 draws each, docs/indices.md): the bootstrap of a ratio of
-// scatters is too narrow at these sizes, as it is for an oracle that knows the families (93.8 %). Issue 26 stays open
-// on it; the test holds the 91 % the interval does reach.
+// A, on the mixtures of pose_models_test: one family, two families, a family in uniform scatter. Its interval is the
+// studentised bootstrap's; over 2,000 draws each it covers 93.8-94.2 % (docs/indices.md, "Coverage").
 TEST(QualityIndicesCoverage, BootstrapIntervalOfACovers) {
   for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
     int A = 0;
@@ -98,7 +95,7 @@ TEST(QualityIndicesCoverage, BootstrapIntervalOfACovers) {
       A += holds(compute_indices(in, Weights{}).A, truth);
     }
     expect_coverage(A, "A of " + std::to_string(families.size()) + " families, share " +
-                           std::to_string(families[0].share) + " (true A " + std::to_string(truth) + ")", 0.91);
+                           std::to_string(families[0].share) + " (true A " + std::to_string(truth) + ")");
   }
 }
 

@@ -181,6 +181,22 @@ TEST(QualityIndices, AlignmentIsZeroWhenTheGripperLeavesTheObjectWhereItWas) {
   const Cradle untouched(60, 0.0);
   const Indices x = compute_indices(untouched.inputs(), Weights{});
   EXPECT_EQ(x.A.value, 0.0);
+  // No family removed any scatter in any resample: no error to studentise by, and the percentiles are all 0.
+  EXPECT_EQ(x.A.low, 0.0);
+  EXPECT_EQ(x.A.high, 0.0);
+}
+
+// A's resamples are refitted on any thread, each into its own slot: the interval is the same to the bit.
+TEST(QualityIndices, AlignmentIntervalDoesNotDependOnTheThreadCount) {
+  IndexInputs in = Cradle(80, 0.5).inputs();
+  const Indices one = compute_indices(in, Weights{});
+  in.threads = 3;
+  const Indices three = compute_indices(in, Weights{});
+  EXPECT_EQ(one.A.value, three.A.value);
+  EXPECT_EQ(one.A.low, three.A.low);
+  EXPECT_EQ(one.A.high, three.A.high);
+  EXPECT_LT(one.A.low, one.A.value);
+  EXPECT_GT(one.A.high, one.A.value);
 }
 
 TEST(QualityIndices, AlignmentCountsOnlyTheShareOfGraspsThatAligned) {
