@@ -110,16 +110,6 @@ std::string Cell::task_name() const {
 }
 std::string Cell::label() const { return study->name + "/" + object_name() + "/" + task_name() + "/" + design->name; }
 
-namespace {
-
-// An optimisation's evaluations and grasps (runner/optimizer.hpp).
-std::pair<std::size_t, std::size_t> optimize_plan(const StudyDef& s) {
-  const OptimizationPlan plan = optimization_plan(optimizer_settings(s, s.grasps));
-  return {plan.evaluations, plan.grasps};
-}
-
-}  // namespace
-
 OptimizerSettings optimizer_settings(const StudyDef& st, std::size_t grasps) {
   std::string names;
   for (const auto& p : st.params) names += (names.empty() ? "" : ",") + p;
@@ -142,7 +132,8 @@ std::size_t Cell::planned_evaluations() const {
   const StudyDef& s = *study;
   if (s.kind == StudyKind::slice) return static_cast<std::size_t>(s.first.steps);
   if (s.kind == StudyKind::slice2d) return static_cast<std::size_t>(s.first.steps) * static_cast<std::size_t>(s.second.steps);
-  if (s.kind == StudyKind::optimize) return optimize_plan(s).first * std::max<std::size_t>(1, members.size());
+  if (s.kind == StudyKind::optimize)
+    return optimization_plan(optimizer_settings(s, s.grasps)).evaluations * std::max<std::size_t>(1, members.size());
   return 1;
 }
 
@@ -152,7 +143,10 @@ std::size_t Cell::planned_grasps() const {
     for (const OffsetAxis& a : study->offsets) n *= offset_values(a).size();
     return n + 1;  // and the nominal grasp
   }
-  if (study->kind == StudyKind::optimize) return optimize_plan(*study).second * std::max<std::size_t>(1, members.size());
+  if (study->kind == StudyKind::optimize) {
+    const std::size_t per_member = optimization_plan(optimizer_settings(*study, study->grasps)).grasps;
+    return per_member * std::max<std::size_t>(1, members.size());
+  }
   return planned_evaluations() * study->grasps;
 }
 

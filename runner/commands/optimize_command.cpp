@@ -78,7 +78,7 @@ void run(OptimizeArgs args) {
   const std::size_t planned = optimization_plan(args.optimizer).evaluations;
   double best_q = 0;
   const OptimizationResult r = optimize_design(ctx.gripper.design, args.optimizer, evaluator, [&](const Trial& t) {
-    log << trial_json(t, true).dump() << "\n" << std::flush;
+    log << trial_json_with_indices(t).dump() << "\n" << std::flush;
     best_q = std::max(best_q, t.Q);
     if (tty) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -115,8 +115,8 @@ void run(OptimizeArgs args) {
                             {"evaluations", r.trials.size()},
                             {"grasps_simulated", grasps_simulated},
                             {"seconds", seconds},
-                            {"start", trial_json(r.best_seed, true)},
-                            {"best", trial_json(r.best, true)},
+                            {"start", trial_json_with_indices(r.best_seed)},
+                            {"best", trial_json_with_indices(r.best)},
                             {"improvement", r.best.Q - r.best_seed.Q}};
   {
     std::ofstream file(dir / "summary.json");

@@ -246,7 +246,7 @@ class CellRunner {
           if (t.repeat_of >= 0 || !t.valid) advance(t.grasps);
           evaluations.push_back({trial_key(t), trial_label(t)});
         });
-    return {{"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed, false)}, {"best", trial_json(r.best, false)},
+    return {{"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed)}, {"best", trial_json(r.best)},
             {"improvement", r.best.Q - r.best_seed.Q}, {"start_fingers", fingers(r.best_seed.design)},
             {"best_fingers", fingers(r.best.design)}};
   }
@@ -340,7 +340,7 @@ json optimize_family(const Cell& c, std::vector<std::unique_ptr<CellRunner>>& ru
                        {"best", indices_to_json(best.indices)}, {"start", indices_to_json(start.indices)}});
   }
   return {{"family", true}, {"combine", st.combine}, {"members", members},
-          {"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed, false)}, {"best", trial_json(r.best, false)},
+          {"evaluations", r.trials.size()}, {"start", trial_json(r.best_seed)}, {"best", trial_json(r.best)},
           {"improvement", r.best.Q - r.best_seed.Q}, {"start_fingers", runners.front()->fingers(r.best_seed.design)},
           {"best_fingers", runners.front()->fingers(r.best.design)}};
 }

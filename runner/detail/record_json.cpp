@@ -219,10 +219,15 @@ nlohmann::json trial_label(const Trial& t) {
   return j;
 }
 
-nlohmann::json trial_json(const Trial& t, bool indices) {
+nlohmann::json trial_json(const Trial& t) {
   nlohmann::json j = trial_label(t);
   j["design"] = design_to_json(t.design);
-  if (indices && t.valid) j["indices"] = indices_to_json(t.indices);
+  return j;
+}
+
+nlohmann::json trial_json_with_indices(const Trial& t) {
+  nlohmann::json j = trial_json(t);
+  if (t.valid) j["indices"] = indices_to_json(t.indices);
   return j;
 }
 

@@ -20,10 +20,11 @@ nlohmann::json evaluation_to_json(const Evaluation& e, bool records);
 GraspRecord record_from_json(const nlohmann::json& j);
 Indices indices_from_json(const nlohmann::json& j);
 // An optimiser's trial: its number, phase, point, Q with its interval, grasps and standing (valid, accepted, a repeat,
-// infeasible), as a cell's evaluation label; trial_json adds the design and, with `indices`, a valid trial's indices
-// (the optimize command's evaluations.jsonl and summary.json).
+// infeasible), as a cell's evaluation label; trial_json adds the design, and trial_json_with_indices a valid trial's
+// indices too (the optimize command's evaluations.jsonl and summary.json).
 nlohmann::json trial_label(const Trial& t);
-nlohmann::json trial_json(const Trial& t, bool indices);
+nlohmann::json trial_json(const Trial& t);
+nlohmann::json trial_json_with_indices(const Trial& t);
 // A few lines for people: each index with its interval.
 std::string indices_summary(const Indices& x);
 

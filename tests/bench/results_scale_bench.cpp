@@ -43,12 +43,16 @@ void copy_database(const std::filesystem::path& from, const std::filesystem::pat
     std::fprintf(stderr, "%s: cannot open\n", from.c_str());
     std::exit(1);
   }
-  const std::string sql = "VACUUM INTO '" + to.string() + "'";
-  char* error = nullptr;
-  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    std::fprintf(stderr, "%s: %s\n", to.c_str(), error ? error : "VACUUM INTO failed");
+  // The target is bound, not spliced into the statement: a path may hold a quote.
+  sqlite3_stmt* vacuum = nullptr;
+  const bool done = sqlite3_prepare_v2(db, "VACUUM INTO ?1", -1, &vacuum, nullptr) == SQLITE_OK &&
+                    sqlite3_bind_text(vacuum, 1, to.c_str(), -1, SQLITE_TRANSIENT) == SQLITE_OK &&
+                    sqlite3_step(vacuum) == SQLITE_DONE;
+  if (!done) {
+    std::fprintf(stderr, "%s: %s\n", to.c_str(), sqlite3_errmsg(db));
     std::exit(1);
   }
+  sqlite3_finalize(vacuum);
   sqlite3_close(db);
 }
 
