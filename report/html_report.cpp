@@ -248,7 +248,7 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
   };
   m.x_label = label(offsets[0]);
   m.y_label = offsets.size() > 1 ? label(offsets[1]) : "";
-  const std::vector<StoredGrasp> grasps = db.grasps(e.key);
+  const std::vector<StoredGrasp> grasps = db.grasp_summaries(e.key);
   std::string shares;
   for (const auto& [k, v] : e.indices["classes"].items())
     shares += html_escape(k) + " " + fixed(100 * v["share"].get<double>(), 1) + " %, ";
@@ -460,14 +460,14 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
     const GraspCell& c = grasp_cells[i];
     const json& def = c.cell->definition;
     if (!def.contains("scene")) continue;
-    const std::vector<StoredGrasp> grasps = db.grasps(c.evaluation->key);
+    const std::vector<StoredGrasp> grasps = db.grasp_summaries(c.evaluation->key);
     const std::string label = html_escape(c.cell->task + ", " + c.cell->design);
     grasp_figs += "<h3>" + html_escape(c.cell->design + " on " + c.cell->object + ", task " + c.cell->task) +
                   "</h3><div class=grid>" +
                   figure(img(pictures.targets(def["scene"], grasps), "targets"),
                          "Grasp targets on the object, " + label + ", coloured by outcome (green success, orange "
                          "interference, red failure, grey unstable).") +
-                  grasp_gallery(db, c, pictures) + "</div>";
+                  grasp_gallery(db, c, grasps, pictures) + "</div>";
   }
   if (!grasp_cells.empty())
     h += "<h2>Grasps</h2><p><small id=\"film-check\">filmstrips: not checked</small></p>" +

@@ -3,24 +3,27 @@
 #include <sqlite3.h>
 
 #include <cstring>
+#include <functional>
 #include <map>
 
 #include "geometry/errors.hpp"
+#include "report/detail/grasp_codec.hpp"
+#include "report/detail/keyframe_codec.hpp"
 
 namespace glab {
 namespace {
 
 constexpr int kApplicationId = 0x474c4142;  // "GLAB"
-// 3: keyframes; 2: keys are XXH3-128 (32 hex digits); 1 had 64-bit FNV-1a keys
-constexpr int kSchemaVersion = 3;
+// 4: grasp records in typed columns (report/detail/grasp_codec.hpp); 3: keyframes, grasp records as JSON text (migrated
+// in place when opened for writing); 2: keys are XXH3-128 (32 hex digits); 1 had 64-bit FNV-1a keys
+constexpr int kSchemaVersion = 4;
+constexpr int kMigratableVersion = 3;
 
 const char* const kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS experiments(name TEXT PRIMARY KEY, text TEXT NOT NULL, cells TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS designs(key TEXT PRIMARY KEY, parameters TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS evaluations(key TEXT PRIMARY KEY, kind TEXT NOT NULL, design TEXT NOT NULL,
   indices TEXT NOT NULL, summary TEXT NOT NULL, seconds REAL NOT NULL);
-CREATE TABLE IF NOT EXISTS grasps(evaluation TEXT NOT NULL, round INTEGER NOT NULL, position INTEGER NOT NULL,
-  outcome TEXT NOT NULL, record TEXT NOT NULL, wall_ms REAL NOT NULL, PRIMARY KEY(evaluation, round, position));
 CREATE TABLE IF NOT EXISTS cells(key TEXT PRIMARY KEY, experiment TEXT NOT NULL, ordinal INTEGER NOT NULL,
   kind TEXT NOT NULL, study TEXT NOT NULL, object TEXT NOT NULL, task TEXT NOT NULL, design TEXT NOT NULL,
   definition TEXT NOT NULL, result TEXT NOT NULL, seconds REAL NOT NULL);
@@ -31,6 +34,26 @@ CREATE TABLE IF NOT EXISTS keyframes(evaluation TEXT NOT NULL, round INTEGER NOT
 CREATE TABLE IF NOT EXISTS meshes(key TEXT PRIMARY KEY, vertices BLOB NOT NULL, faces BLOB NOT NULL);
 CREATE TABLE IF NOT EXISTS runs(id INTEGER PRIMARY KEY AUTOINCREMENT, info TEXT NOT NULL);
 )sql";
+
+// The grasps table: the row's place and outcome, the record's columns (grasp_codec), and the wall time (not a result).
+std::string grasps_schema() {
+  std::string sql = "CREATE TABLE IF NOT EXISTS grasps(evaluation TEXT NOT NULL, round INTEGER NOT NULL, "
+                    "position INTEGER NOT NULL, outcome TEXT NOT NULL";
+  for (const grasp_codec::Column& c : grasp_codec::record_columns()) sql += std::string(", ") + c.name + " " + c.type;
+  return sql + ", wall_ms REAL NOT NULL, PRIMARY KEY(evaluation, round, position)) WITHOUT ROWID";
+}
+
+// The record's column names, comma-separated, and as many parameters.
+std::string record_column_list() {
+  std::string s;
+  for (const grasp_codec::Column& c : grasp_codec::record_columns()) s += (s.empty() ? "" : ", ") + c.name;
+  return s;
+}
+std::string record_parameters() {
+  std::string s;
+  for (std::size_t i = 0; i < grasp_codec::record_columns().size(); ++i) s += ", ?";
+  return s;
+}
 
 // The database's file, for messages: every error names it.
 std::string file_of(sqlite3* db) {
@@ -74,6 +97,27 @@ class Statement {
     if (bytes == 0) sqlite3_bind_zeroblob(s_, i, 0);  // an empty blob, not NULL (a null pointer binds NULL)
     else sqlite3_bind_blob(s_, i, data, static_cast<int>(bytes), SQLITE_TRANSIENT);
     return *this;
+  }
+  Statement& bind(int i, const grasp_codec::Value& v) {
+    using T = grasp_codec::Value::Type;
+    switch (v.type) {
+      case T::null: sqlite3_bind_null(s_, i); break;
+      case T::integer: bind(i, v.integer); break;
+      case T::real: bind(i, v.real); break;
+      case T::text: bind(i, v.bytes); break;
+      case T::blob: bind_blob(i, v.bytes.data(), v.bytes.size()); break;
+    }
+    return *this;
+  }
+  grasp_codec::Value value(int c) const {
+    using T = grasp_codec::Value::Type;
+    switch (sqlite3_column_type(s_, c)) {
+      case SQLITE_INTEGER: return {T::integer, integer(c), 0, {}};
+      case SQLITE_FLOAT: return {T::real, 0, real(c), {}};
+      case SQLITE_TEXT: return {T::text, 0, 0, text(c)};
+      case SQLITE_BLOB: return {T::blob, 0, 0, blob(c)};
+      default: return {};
+    }
   }
   std::string blob(int c) const {
     const auto* p = static_cast<const char*>(sqlite3_column_blob(s_, c));
@@ -134,86 +178,52 @@ class Transaction {
   bool done_ = false;
 };
 
-// Keyframes as one float32 array, frame after frame: t, q_right, q_left, then per body (G, the target, each
-// neighbour) its position and quaternion (w x y z). The layout JSON holds the neighbour count and, per phase
-// boundary, its frame.
-struct EncodedFrames {
-  nlohmann::json layout;
-  std::vector<float> floats;
-};
-constexpr std::size_t kFrameHead = 3, kPoseFloats = 7;
-
-void push_pose(std::vector<float>& f, const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  for (double v : {X.translation().x(), X.translation().y(), X.translation().z(), q.w(), q.x(), q.y(), q.z()})
-    f.push_back(static_cast<float>(v));
-}
-Eigen::Isometry3d read_pose(const float* f) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(f[0], f[1], f[2]);
-  X.linear() = Eigen::Quaterniond(f[3], f[4], f[5], f[6]).normalized().toRotationMatrix();
-  return X;
+// Refuses a schema this gripperlab cannot read as it is. A schema-3 database is migrated when opened for writing
+// (`gripperlab migrate`); read-only, it is refused with how to migrate it.
+void require_schema(const std::filesystem::path& file, std::int64_t version, bool read_only) {
+  if (version == kSchemaVersion || (version == kMigratableVersion && !read_only)) return;
+  if (version == kMigratableVersion)
+    throw InputError(file.string() + ": results database schema 3 (grasp records as JSON text); rule: this " +
+                     "gripperlab reads schema " + std::to_string(kSchemaVersion) + " (convert it in place with " +
+                     "`gripperlab migrate " + file.string() + "`)");
+  throw InputError(file.string() + ": results database schema " + std::to_string(version) +
+                   (version < kSchemaVersion ? " (an older gripperlab's, with other cache keys)" : "") +
+                   "; rule: this gripperlab reads schema " + std::to_string(kSchemaVersion) +
+                   " (run into a new --out folder)");
 }
 
-EncodedFrames encode_frames(const std::vector<StoredFrame>& frames) {
-  EncodedFrames e;
-  const std::size_t neighbours = frames.empty() ? 0 : frames[0].X_WN.size();
-  e.layout = {{"neighbours", neighbours}, {"events", nlohmann::json::array()}};
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const StoredFrame& k = frames[i];
-    GLAB_ASSERT(k.X_WN.size() == neighbours);
-    if (!k.event.empty()) e.layout["events"].push_back({i, k.event});
-    for (double v : {k.t, k.q_right, k.q_left}) e.floats.push_back(static_cast<float>(v));
-    push_pose(e.floats, k.X_WG);
-    push_pose(e.floats, k.X_WO);
-    for (const Eigen::Isometry3d& X : k.X_WN) push_pose(e.floats, X);
+// Schema 3 to 4 in one transaction: each JSON record is parsed and written into the typed columns, where it keeps
+// every field (grasp_codec keeps what it has no column for as JSON), so the digest is the same after as before. A
+// process killed during it leaves the schema-3 database as it was.
+void migrate_from_3(sqlite3* db, const std::function<void(const char*)>& exec) {
+  {
+    Transaction t(db);
+    exec("ALTER TABLE grasps RENAME TO grasps_v3");
+    exec(grasps_schema().c_str());
+    Statement read(db, "SELECT evaluation, round, position, outcome, record, wall_ms FROM grasps_v3");
+    Statement write(db, "INSERT INTO grasps(evaluation, round, position, outcome, " + record_column_list() +
+                            ", wall_ms) VALUES(?, ?, ?, ?" + record_parameters() + ", ?)");
+    while (read.step()) {
+      const nlohmann::json record = read.json(4);
+      if (!record.is_object())
+        throw InputError(file_of(db) + ": a stored record is not a JSON object; rule: a results database gripperlab "
+                         "wrote (the file is damaged)");
+      const std::string outcome = read.text(3);
+      write.bind(1, read.text(0)).bind(2, read.integer(1)).bind(3, read.integer(2)).bind(4, outcome);
+      const std::vector<grasp_codec::Value> values = grasp_codec::encode(outcome, record);
+      for (std::size_t i = 0; i < values.size(); ++i) write.bind(static_cast<int>(5 + i), values[i]);
+      write.bind(static_cast<int>(5 + values.size()), read.real(5)).run();
+    }
+    exec("DROP TABLE grasps_v3");
+    exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+    t.commit();
   }
-  return e;
-}
-
-std::vector<StoredFrame> decode_frames(const nlohmann::json& layout, const std::string& blob, const std::string& file) {
-  auto damaged = [&] {
-    return InputError(file + ": stored keyframes do not match their layout; rule: a results database gripperlab "
-                      "wrote (the file is damaged)");
-  };
-  if (!layout.is_object() || !layout.contains("neighbours") || !layout["neighbours"].is_number_unsigned() ||
-      !layout.contains("events") || !layout["events"].is_array())
-    throw damaged();
-  const std::size_t neighbours = layout["neighbours"].get<std::size_t>();
-  if (neighbours > 10000) throw damaged();
-  const std::size_t per_frame = kFrameHead + kPoseFloats * (2 + neighbours);
-  if (blob.size() % (per_frame * sizeof(float)) != 0) throw damaged();
-  std::vector<float> f(blob.size() / sizeof(float));
-  if (!blob.empty()) std::memcpy(f.data(), blob.data(), blob.size());
-  std::vector<StoredFrame> frames(f.size() / per_frame);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const float* p = f.data() + i * per_frame;
-    StoredFrame& k = frames[i];
-    k.t = p[0];
-    k.q_right = p[1];
-    k.q_left = p[2];
-    k.X_WG = read_pose(p + kFrameHead);
-    k.X_WO = read_pose(p + kFrameHead + kPoseFloats);
-    for (std::size_t n = 0; n < neighbours; ++n) k.X_WN.push_back(read_pose(p + kFrameHead + kPoseFloats * (2 + n)));
-  }
-  for (const nlohmann::json& ev : layout["events"]) {
-    if (!ev.is_array() || ev.size() != 2 || !ev[0].is_number_unsigned() || !ev[1].is_string() ||
-        ev[0].get<std::size_t>() >= frames.size())
-      throw damaged();
-    frames[ev[0].get<std::size_t>()].event = ev[1].get<std::string>();
-  }
-  return frames;
-}
-
-void require_schema(const std::filesystem::path& file, std::int64_t version) {
-  if (version != kSchemaVersion)
-    throw InputError(file.string() + ": results database schema " + std::to_string(version) +
-                     (version < kSchemaVersion ? " (an older gripperlab's, with other cache keys)" : "") +
-                     "; rule: this gripperlab reads schema " + std::to_string(kSchemaVersion) +
-                     " (run into a new --out folder)");
+  exec("VACUUM");  // gives the JSON text's pages back to the file system; atomic, as every SQLite write is
 }
 
 }  // namespace
+
+int results_schema_version() { return kSchemaVersion; }
 
 ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(file) {
   std::error_code ec;  // a path that cannot be looked up (too long, a loop) holds no database either
@@ -239,8 +249,9 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(
       throw InputError(file.string() + ": not a GripperLab results database (application_id " + std::to_string(app) +
                        ")");
     if (read_only && empty) throw InputError(file.string() + ": the results database is empty");
-    // Before anything is written: an older schema's database is refused as it is, never upgraded in place.
-    if (!empty) require_schema(file, scalar("PRAGMA user_version"));
+    // Before anything is written: a schema this gripperlab cannot read, or read-only cannot migrate, is refused.
+    const std::int64_t version = empty ? kSchemaVersion : scalar("PRAGMA user_version");
+    if (!empty) require_schema(file, version, read_only);
     if (!read_only) {
       exec("PRAGMA journal_mode=WAL");
       exec("PRAGMA synchronous=NORMAL");  // WAL + NORMAL: a killed process loses no committed transaction
@@ -249,10 +260,12 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(
         // it empty (and so rebuilt by the next run), never tables without the application id.
         Transaction create(db_);
         exec(kSchema);
+        exec(grasps_schema().c_str());
         exec(("PRAGMA application_id=" + std::to_string(kApplicationId)).c_str());
         exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
         create.commit();
       }
+      if (version == kMigratableVersion) migrate_from_3(db_, [this](const char* sql) { exec(sql); });
     }
   } catch (const InputError& e) {
     sqlite3_close(db_);
@@ -338,14 +351,18 @@ void ResultsDb::put_evaluation(const StoredEvaluation& e, const std::vector<Stor
       .bind(5, e.summary.dump())
       .bind(6, e.seconds)
       .run();
-  Statement g(db_, "INSERT OR IGNORE INTO grasps(evaluation, round, position, outcome, record, wall_ms) "
-                   "VALUES(?, ?, ?, ?, ?, ?)");
-  for (const StoredGrasp& x : grasps)
-    g.bind(1, e.key).bind(2, x.round).bind(3, x.position).bind(4, x.outcome).bind(5, x.record.dump()).bind(6, x.wall_ms).run();
+  Statement g(db_, "INSERT OR IGNORE INTO grasps(evaluation, round, position, outcome, " + record_column_list() +
+                       ", wall_ms) VALUES(?, ?, ?, ?" + record_parameters() + ", ?)");
+  for (const StoredGrasp& x : grasps) {
+    g.bind(1, e.key).bind(2, x.round).bind(3, x.position).bind(4, x.outcome);
+    const std::vector<grasp_codec::Value> values = grasp_codec::encode(x.outcome, x.record);
+    for (std::size_t i = 0; i < values.size(); ++i) g.bind(static_cast<int>(5 + i), values[i]);
+    g.bind(static_cast<int>(5 + values.size()), x.wall_ms).run();
+  }
   Statement k(db_, "INSERT OR IGNORE INTO keyframes(evaluation, round, position, outcome, layout, frames) "
                    "VALUES(?, ?, ?, ?, ?, ?)");
   for (const StoredKeyframes& x : keyframes) {
-    const EncodedFrames enc = encode_frames(x.frames);
+    const keyframe_codec::EncodedFrames enc = keyframe_codec::encode(x.frames);
     k.bind(1, e.key).bind(2, x.round).bind(3, x.position).bind(4, x.outcome).bind(5, enc.layout.dump());
     k.bind_blob(6, enc.floats.data(), enc.floats.size() * sizeof(float)).run();
   }
@@ -359,20 +376,34 @@ std::vector<StoredKeyframes> ResultsDb::keyframes(const std::string& evaluation_
   std::vector<StoredKeyframes> v;
   while (s.step()) {
     StoredKeyframes x{static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1)), s.text(2), {}};
-    x.frames = decode_frames(s.json(3), s.blob(4), file_of(db_));
+    x.frames = keyframe_codec::decode(s.json(3), s.blob(4), file_of(db_));
     v.push_back(std::move(x));
   }
   return v;
 }
 
-std::vector<StoredGrasp> ResultsDb::grasps(const std::string& evaluation_key) const {
-  Statement s(db_, "SELECT round, position, outcome, record, wall_ms FROM grasps WHERE evaluation = ? "
-                   "ORDER BY round, position");
+std::vector<StoredGrasp> ResultsDb::read_grasps(const std::string& evaluation_key, bool contacts) const {
+  Statement s(db_, "SELECT round, position, outcome, " + record_column_list() +
+                       ", wall_ms FROM grasps WHERE evaluation = ? ORDER BY round, position");
   s.bind(1, evaluation_key);
+  const int columns = static_cast<int>(grasp_codec::record_columns().size());
   std::vector<StoredGrasp> v;
-  while (s.step())
-    v.push_back({static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1)), s.text(2), s.json(3), s.real(4)});
+  std::vector<grasp_codec::Value> values(static_cast<std::size_t>(columns));
+  while (s.step()) {
+    for (int c = 0; c < columns; ++c) values[static_cast<std::size_t>(c)] = s.value(3 + c);
+    const std::string outcome = s.text(2);
+    v.push_back({static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1)), outcome,
+                 grasp_codec::decode(outcome, values, contacts, path_.string()), s.real(3 + columns)});
+  }
   return v;
+}
+
+std::vector<StoredGrasp> ResultsDb::grasps(const std::string& evaluation_key) const {
+  return read_grasps(evaluation_key, true);
+}
+
+std::vector<StoredGrasp> ResultsDb::grasp_summaries(const std::string& evaluation_key) const {
+  return read_grasps(evaluation_key, false);
 }
 
 std::optional<StoredCell> ResultsDb::cell(const std::string& key) const {
@@ -504,7 +535,17 @@ std::string ResultsDb::results_digest() const {
   add("SELECT cell, position, evaluation, label FROM cell_evaluations ORDER BY cell, position", 4);
   add("SELECT key, kind, design, indices, summary FROM evaluations ORDER BY key", 5);
   add("SELECT key, parameters FROM designs ORDER BY key", 2);
-  add("SELECT evaluation, round, position, outcome, record FROM grasps ORDER BY evaluation, round, position", 5);
+  {  // each record as the JSON text it is (grasp_codec), whatever columns hold it
+    Statement s(db_, "SELECT evaluation, round, position, outcome, " + record_column_list() +
+                         " FROM grasps ORDER BY evaluation, round, position");
+    std::vector<grasp_codec::Value> values(grasp_codec::record_columns().size());
+    while (s.step()) {
+      for (int c = 0; c < 4; ++c) all.add(s.text(c)).add("\x1f");
+      for (std::size_t c = 0; c < values.size(); ++c) values[c] = s.value(4 + static_cast<int>(c));
+      all.add(grasp_codec::decode(s.text(3), values, true, path_.string()).dump()).add("\x1f").add("\x1e");
+    }
+    all.add("\x1d");
+  }
   add("SELECT evaluation, round, position, outcome, layout, hex(frames) FROM keyframes "
       "ORDER BY evaluation, round, position", 6);
   return all.digest().hex();

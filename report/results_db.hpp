@@ -1,11 +1,12 @@
 // The results database: one SQLite file per output folder holding everything a run produced, enough to recompute
 // every index and redraw every plot without simulating again. The runner writes it; reports and exports read it.
 //
-// Tables (JSON columns hold the same JSON the CLI prints; doubles round-trip exactly):
+// Tables (JSON columns hold the same JSON the CLI prints; doubles round-trip exactly, in JSON and typed columns alike):
 //   experiments       name, the experiment file's text, and the keys of its cells in order (the latest expansion)
 //   designs           key (of the parameters) -> parameters in user units
 //   evaluations       key (content hash of every input) -> kind (evaluation | sweep), labels, indices, summary
-//   grasps            per evaluation: round (0 targets, 1 perturbed, 2 swept), position, outcome, record, wall_ms
+//   grasps            per evaluation: round (0 targets, 1 perturbed, 2 swept), position, outcome, the record in typed
+//                     columns (report/detail/grasp_codec.hpp, docs/results-format.md), wall_ms
 //   cells             key -> experiment, ordinal, kind, object, task, design, definition, result
 //   cell_evaluations  the evaluations of a cell, in order, with their labels (slice point, trial number, ...)
 //   keyframes         per evaluation: the representative grasps (the first of each outcome), their frames as float32
@@ -86,9 +87,14 @@ struct CellEvaluation {
   nlohmann::json label;    // e.g. {"cut_depth": 0.01} for a slice point, {"number": 3, "phase": "seed"} for a trial
 };
 
+// The schema this gripperlab writes (the database's user_version).
+int results_schema_version();
+
 class ResultsDb {
  public:
-  // Opens or creates the file. Throws InputError naming it when it cannot be opened or is not a GripperLab database.
+  // Opens or creates the file. Throws InputError naming it when it cannot be opened, is not a GripperLab database or
+  // has a schema this gripperlab cannot read. Opened for writing, a schema-3 database (grasp records as JSON text) is
+  // first migrated in place, in one transaction; read-only, it is refused with how to migrate it.
   explicit ResultsDb(const std::filesystem::path& file, bool read_only = false);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
@@ -107,7 +113,10 @@ class ResultsDb {
   // The evaluation, its grasps and its keyframes, in one transaction.
   void put_evaluation(const StoredEvaluation& e, const std::vector<StoredGrasp>& grasps,
                       const std::vector<StoredKeyframes>& keyframes = {});
+  // The evaluation's grasps by round and position, each record whole.
   std::vector<StoredGrasp> grasps(const std::string& evaluation_key) const;
+  // The same without the records' contact lists, which no report or export reads.
+  std::vector<StoredGrasp> grasp_summaries(const std::string& evaluation_key) const;
   std::vector<StoredKeyframes> keyframes(const std::string& evaluation_key) const;  // by round, position
 
   std::optional<StoredCell> cell(const std::string& key) const;
@@ -135,6 +144,7 @@ class ResultsDb {
 
  private:
   void exec(const char* sql) const;
+  std::vector<StoredGrasp> read_grasps(const std::string& evaluation_key, bool contacts) const;
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
 };

@@ -139,7 +139,7 @@ void write_grasps(const ResultsDb& db, const std::vector<Row>& rows, std::ofstre
     std::vector<std::string> own_axes;
     if (r.evaluation.summary.contains("offsets"))
       for (const json& a : r.evaluation.summary["offsets"]) own_axes.push_back(a["axis"]);
-    for (const StoredGrasp& g : db.grasps(r.evaluation.key)) {
+    for (const StoredGrasp& g : db.grasp_summaries(r.evaluation.key)) {
       const json& rec = g.record;
       gr << name_fields(r);
       for (const std::string& a : axes) {
@@ -197,7 +197,7 @@ nlohmann::json keyframes_json(const ResultsDb& db, const std::string& wanted) {
   out["neighbours"] = neighbours;
   out["grasps"] = json::array();
   for (const CellEvaluation& link : db.cell_evaluations(c.key)) {
-    const std::vector<StoredGrasp> grasps = db.grasps(link.evaluation);
+    const std::vector<StoredGrasp> grasps = db.grasp_summaries(link.evaluation);
     for (const StoredKeyframes& k : db.keyframes(link.evaluation)) {
       json g = {{"evaluation", link.evaluation}, {"label", link.label}, {"round", k.round},
                 {"position", k.position}, {"outcome", k.outcome}};

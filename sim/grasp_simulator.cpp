@@ -175,6 +175,7 @@ void record_wrench(GraspRecord& rec, const GraspSystem& sys, const SimTK::State&
         at.push_back(rec.object_contacts[i].point_W);
       }
     for (std::size_t k : farthest_point_sample(at, 3)) {
+      rec.wrench_contacts.push_back(mine[k]);
       points.push_back(rec.object_contacts[mine[k]].point_W);
       normals.push_back(rec.object_contacts[mine[k]].normal_W);
     }

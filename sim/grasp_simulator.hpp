@@ -83,6 +83,7 @@ struct GraspRecord {
   double max_penetration = 0;
   bool touching_right = false, touching_left = false;
   WrenchQuality wrench;  // of the final finger contacts, for successes (at most 3 spread points per finger)
+  std::vector<std::size_t> wrench_contacts;  // those points: indices into object_contacts, right finger's first
 };
 
 // A snapshot of every moving body during a run, for pictures and animation; the simulation never reads it back, so

@@ -81,6 +81,7 @@ gripperlab_test(deps_tests
 set(GRIPPERLAB_TEST_LIBS report)
 gripperlab_test(report_tests
   report/results_db_test.cpp
+  report/detail/grasp_codec_test.cpp
   report/snapshot_test.cpp
   report/svg_chart_test.cpp
   report/compare_test.cpp)
@@ -96,7 +97,8 @@ gripperlab_test(runner_tests
   runner/batch_test.cpp
   runner/cli_test.cpp
   runner/exit_codes_test.cpp
-  runner/kill_points_test.cpp)
+  runner/kill_points_test.cpp
+  runner/results_scale_test.cpp)
 add_dependencies(runner_tests gripperlab)
 
 # Fuzzing: the targets (tests/fuzz/fuzz_targets.hpp) in a library; the suite runs each over its seeds and the inputs

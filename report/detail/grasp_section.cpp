@@ -204,12 +204,12 @@ std::string outcome_rule(const StoredGrasp& g, const StoredKeyframes* k, const j
   return "<b>" + esc(o) + "</b>: " + why + at;
 }
 
-std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, Pictures& pictures) {
+std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, const std::vector<StoredGrasp>& grasps,
+                          Pictures& pictures) {
   const json& def = c.cell->definition;
   if (!def.contains("scene") || !def.contains("fingers")) return "";
   const std::vector<StoredKeyframes> reps = db.keyframes(c.evaluation->key);
   if (reps.empty()) return "";
-  const std::vector<StoredGrasp> grasps = db.grasps(c.evaluation->key);
   const std::string label = esc(c.cell->design + " on " + c.cell->object + ", task " + c.cell->task);
   std::string out;
   for (const StoredKeyframes& k : reps) {

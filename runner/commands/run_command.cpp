@@ -1,4 +1,4 @@
-// gripperlab run | export | merge | report | compare: experiment batches and their results database.
+// gripperlab run | export | merge | migrate | report | compare: experiment batches and their results database.
 #include <array>
 #include <csignal>
 #include <cstdio>
@@ -117,6 +117,17 @@ void add_run_commands(CLI::App& app, int& exit_code) {
     ResultsDb db(out);
     for (const auto& s : *merge_in) db.merge_from(database_of(s));
     std::printf("merged %zu databases into %s\n", merge_in->size(), out.string().c_str());
+  });
+
+  auto migrate_db = std::make_shared<std::string>();
+  CLI::App* mi = app.add_subcommand("migrate", "Convert an older gripperlab's results database to this one's format, "
+                                               "in place (one transaction: a killed migration leaves it as it was)");
+  mi->add_option("database", *migrate_db, "results.sqlite, or an output folder")->required();
+  mi->callback([migrate_db] {
+    const std::filesystem::path path = database_of(*migrate_db);
+    if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such results database");
+    const ResultsDb db(path);  // opening it for writing migrates it
+    std::printf("%s: schema %d\n", path.string().c_str(), results_schema_version());
   });
 
   auto cmp = std::make_shared<std::array<std::string, 4>>();  // old, new, experiment, html out

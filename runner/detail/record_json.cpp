@@ -20,6 +20,12 @@ nlohmann::json counts_json(const OutcomeCounts& c) {
           {"unstable", c.unstable}, {"total", c.total()}};
 }
 
+nlohmann::json contact_json(const GraspRecord& r, std::size_t c) {
+  const ContactSample& s = r.object_contacts[c];
+  return {{"point", vec(s.point_W)}, {"normal", vec(s.normal_W)}, {"force", vec(s.force_W)},
+          {"finger", r.contact_finger[c]}};
+}
+
 }  // namespace
 
 nlohmann::json record_to_json(const GraspRecord& r) {
@@ -42,11 +48,7 @@ nlohmann::json record_to_json(const GraspRecord& r) {
                         {"hold", r.phase_steps[3]}}},
                       {"wall_ms", r.wall_ms},
                       {"max_penetration_m", r.max_penetration}};
-  for (std::size_t c = 0; c < r.object_contacts.size(); ++c)
-    g["contacts"].push_back({{"point", vec(r.object_contacts[c].point_W)},
-                             {"normal", vec(r.object_contacts[c].normal_W)},
-                             {"force", vec(r.object_contacts[c].force_W)},
-                             {"finger", r.contact_finger[c]}});
+  for (std::size_t c = 0; c < r.object_contacts.size(); ++c) g["contacts"].push_back(contact_json(r, c));
   return g;
 }
 
@@ -192,6 +194,11 @@ std::string indices_summary(const Indices& x) {
 StoredGrasp stored_grasp(int round, int position, const GraspRecord& r, const nlohmann::json& extra) {
   nlohmann::json j = record_to_json(r);
   j.erase("wall_ms");
+  // Of the final contacts, a success keeps those W's hull was built from; the rest are read by nothing and were
+  // nine tenths of a record (docs/results-format.md).
+  j.erase("contacts");
+  if (r.outcome == Outcome::success)
+    for (std::size_t c : r.wrench_contacts) j["wrench_contacts"].push_back(contact_json(r, c));
   j.update(extra);
   return {round, position, outcome_name(r.outcome), j, r.wall_ms};
 }

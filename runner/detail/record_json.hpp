@@ -28,8 +28,9 @@ nlohmann::json trial_json_with_indices(const Trial& t);
 // A few lines for people: each index with its interval.
 std::string indices_summary(const Indices& x);
 
-// A record as the database stores it: its JSON without the wall time (kept beside it, out of the results), with
-// `extra` fields (index, pose, class ...) merged in.
+// A record as the database stores it: its JSON without the wall time (kept beside it, out of the results) and, of
+// its contacts, only a success's "wrench_contacts" (those W is computed from), with `extra` fields (index, pose,
+// class ...) merged in.
 StoredGrasp stored_grasp(int round, int position, const GraspRecord& r, const nlohmann::json& extra);
 // A representative grasp's keyframes as the database stores them (`round` as its StoredGrasp's).
 StoredKeyframes stored_keyframes(int round, const RepresentativeGrasp& g);

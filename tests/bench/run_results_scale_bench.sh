@@ -13,7 +13,8 @@ grasps=${3:-500}
 exe=$build/runner/gripperlab
 grow=$build/tests/results_scale_bench
 out=$build/bench/results-scale
-mkdir -p "$out/template"
+mkdir -p "$out/template"  # schema 4: a template of an older schema is made again
+[[ -f $out/template/schema4 ]] || rm -rf "$out/template/out"
 
 cat >"$out/template/scale.yaml" <<'YAML'
 name: scale
@@ -35,6 +36,7 @@ studies:
 YAML
 template=$out/template/out/results.sqlite
 [[ -f $template ]] || "$exe" run "$out/template/scale.yaml" --out "$out/template/out" --no-report >/dev/null 2>&1
+touch "$out/template/schema4"
 
 # step NAME COMMAND...: one line with the wall time and the peak RSS of COMMAND.
 step() {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "geometry/mesh_io.hpp"
 #include "geometry/objects.hpp"
 #include "geometry/shapes.hpp"
+#include "report/detail/grasp_codec.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
 #include "runner/experiment.hpp"
@@ -91,6 +93,39 @@ int experiment(const std::uint8_t* data, std::size_t size) {
   return 0;
 }
 
+// A stored grasp's columns as a damaged database could hold them: per column a type byte (its value mod 5: NULL,
+// INTEGER, REAL, TEXT, BLOB), then 8 bytes for a number or a length byte and that many bytes for a text or blob.
+// Whatever decodes must encode and decode again to the same JSON text.
+int grasp_record(const std::uint8_t* data, std::size_t size) {
+  using grasp_codec::Value;
+  std::vector<Value> values(grasp_codec::record_columns().size());
+  std::size_t at = 0;
+  for (Value& v : values) {
+    if (at >= size) break;
+    v.type = static_cast<Value::Type>(data[at++] % 5);
+    if (v.type == Value::Type::integer || v.type == Value::Type::real) {
+      std::uint64_t bits = 0;
+      for (int i = 0; i < 8 && at < size; ++i) bits |= static_cast<std::uint64_t>(data[at++]) << (8 * i);
+      v.integer = static_cast<std::int64_t>(bits);
+      std::memcpy(&v.real, &bits, sizeof bits);
+    } else if (v.type != Value::Type::null) {
+      const std::size_t n = at < size ? data[at++] : 0;
+      v.bytes.assign(reinterpret_cast<const char*>(data) + at, std::min(n, size - at));
+      at += v.bytes.size();
+    }
+  }
+  for (const bool contacts : {true, false}) {
+    try {
+      const nlohmann::json r = grasp_codec::decode("success", values, contacts, "fuzz.sqlite");
+      const std::string text = r.dump();
+      if (grasp_codec::decode("success", grasp_codec::encode("success", r), contacts, "fuzz.sqlite").dump() != text)
+        std::abort();
+    } catch (const InputError&) {
+    }
+  }
+  return 0;
+}
+
 void write(const std::filesystem::path& file, const std::string& bytes) {
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
@@ -105,7 +140,8 @@ std::string slurp(const std::filesystem::path& file) {
 
 const std::vector<NamedTarget>& targets() {
   static const std::vector<NamedTarget> all = {
-      {"mesh", mesh}, {"design", design}, {"task", task}, {"scene", scene}, {"experiment", experiment}};
+      {"mesh", mesh},           {"design", design},          {"task", task}, {"scene", scene},
+      {"experiment", experiment}, {"grasp_record", grasp_record}};
   return all;
 }
 
@@ -163,6 +199,32 @@ void write_seed_corpus(const std::filesystem::path& dir) {
         "steps: 3}\n  - {kind: slice2d, param: cut_depth, from: 0, to: 0.02, steps: 2, param2: cut_angle, from2: 60, "
         "to2: 120, steps2: 2}\n  - {kind: sweep, designs: [flat], offsets: {x: [-0.01, 0.01, 0.01]}}\n"
         "  - {kind: optimize, designs: [flat], params: [cut_depth], seed_designs: 2, max_evaluations: 3}\n");
+  // Grasp records, encoded as the database holds them and written in grasp_record's layout (texts and blobs of
+  // up to 255 bytes: a contact list of two).
+  const nlohmann::json pose = {{"position", {0.01, -0.02, 1.0 / 3}}, {"quaternion_wxyz", {0.5, 0.5, -0.5, 0.5}}};
+  const nlohmann::json contact = {{"point", {0.01, 0.02, 0.03}}, {"normal", {0.6, -0.8, 0.0}},
+                                  {"force", {1.5, -2.5, 1.0 / 7}}, {"finger", 1}};
+  const nlohmann::json target = {{"outcome", "success"}, {"end_reason", "held"}, {"X_GO_before", pose},
+                                 {"X_GO_after", pose}, {"slip_m", 1e-5}, {"steps", 1234}, {"index", 7},
+                                 {"X_OG", pose}, {"wrench_contacts", {contact, contact}},
+                                 {"phase_steps", {{"approach", 1}, {"close", 2}, {"lift", 3}, {"hold", 4}}}};
+  const nlohmann::json swept = {{"outcome", "dropped"}, {"class", "dropped"}, {"offset", {0.001, -0.002}},
+                                {"slip_m", -0.0}, {"a_later_field", {1, 2}}};
+  for (const auto& [name, record] : {std::pair{"target", target}, std::pair{"swept", swept}}) {
+    std::string bytes;
+    for (const grasp_codec::Value& v : grasp_codec::encode("success", record)) {
+      bytes.push_back(static_cast<char>(v.type));
+      if (v.type == grasp_codec::Value::Type::integer || v.type == grasp_codec::Value::Type::real) {
+        std::uint64_t bits = static_cast<std::uint64_t>(v.integer);
+        if (v.type == grasp_codec::Value::Type::real) std::memcpy(&bits, &v.real, sizeof bits);
+        for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+      } else if (v.type != grasp_codec::Value::Type::null) {
+        bytes.push_back(static_cast<char>(std::min<std::size_t>(v.bytes.size(), 255)));
+        bytes += v.bytes.substr(0, 255);
+      }
+    }
+    write(dir / "grasp_record" / name, bytes);
+  }
 }
 
 }  // namespace glab::fuzz

@@ -22,7 +22,9 @@ struct NamedTarget {
 
 // mesh      the mesh loader through assimp and repair (STL ASCII and binary, OBJ, PLY: the first byte picks the file
 //           extension), then what a simulation checks of a part;
-// design, task, scene, experiment   the YAML loaders of those files.
+// design, task, scene, experiment   the YAML loaders of those files;
+// grasp_record  a stored grasp's columns as a damaged results database could hold them, through the record decoder
+//           (and what decodes, through the encoder and back to the same JSON text).
 const std::vector<NamedTarget>& targets();
 
 // Small valid inputs of each target, written to dir/NAME/ (made by the same code the tests use to make their data).

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "../test_support.hpp"
+#include "schema3.hpp"
 
 namespace glab {
 namespace {
@@ -300,7 +301,98 @@ TEST(ResultsDb, AnOlderSchemasDatabaseIsRecognisedNotMisread) {
   sqlite3_close(raw);
   const std::string err = test::error_of([&] { ResultsDb db(file); });
   EXPECT_NE(err.find("old.sqlite: results database schema 1 (an older gripperlab's"), std::string::npos) << err;
-  EXPECT_NE(err.find("rule: this gripperlab reads schema 3"), std::string::npos) << err;
+  EXPECT_NE(err.find("rule: this gripperlab reads schema 4"), std::string::npos) << err;
+  for (const int newer : {5, 40}) {  // a later gripperlab's format is refused, never guessed at
+    ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, ("PRAGMA user_version=" + std::to_string(newer)).c_str(), nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(raw);
+    const std::string e = test::error_of([&] { ResultsDb db(file); });
+    EXPECT_NE(e.find("schema " + std::to_string(newer) + "; rule: this gripperlab reads schema 4"),
+              std::string::npos) << e;
+  }
+}
+
+std::int64_t user_version(const std::filesystem::path& file) {
+  sqlite3* raw = nullptr;
+  EXPECT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(raw, "PRAGMA user_version", -1, &s, nullptr);
+  sqlite3_step(s);
+  const std::int64_t v = sqlite3_column_int64(s, 0);
+  sqlite3_finalize(s);
+  sqlite3_close(raw);
+  return v;
+}
+
+// Records of every shape a schema-3 run wrote: a target's with all its contacts, a perturbed one, a swept one with
+// its offset, one with a field today's columns do not hold to the bit.
+std::vector<StoredGrasp> schema3_grasps() {
+  nlohmann::json contacts = nlohmann::json::array();
+  for (int i = 0; i < 40; ++i)
+    contacts.push_back({{"point", {i / 3.0, -i / 7.0, 1e-3 / (i + 1)}}, {"normal", {0.6, -0.8, 1.0 / 3}},
+                        {"force", {i * 0.1, 1.0 / (i + 3), -2.5}}, {"finger", i % 3 - 1}});
+  const nlohmann::json pose = {{"position", {0.1, -0.2, 1.0 / 3}}, {"quaternion_wxyz", {0.5, 0.5, -0.5, 0.5}}};
+  const nlohmann::json base = {{"outcome", "success"}, {"end_reason", "held"}, {"X_GO_before", pose},
+                               {"X_GO_after", pose}, {"interference", 1.0 / 7}, {"slip_m", 1e-5 / 3},
+                               {"hold_creep_m", 2e-6}, {"lift_gain_m", 0.05}, {"wrench_epsilon", 0.1 + 0.2},
+                               {"wrench_volume", 1e-7}, {"sim_time_s", 2.0}, {"steps", 4321},
+                               {"phase_steps", {{"approach", 1}, {"close", 2}, {"lift", 3}, {"hold", 4}}},
+                               {"max_penetration_m", 1e-4}, {"contacts", contacts}};
+  nlohmann::json target = base, perturbed = base, swept = base, odd = base;
+  target["index"] = 12;
+  target["X_OG"] = pose;
+  perturbed["perturbs"] = 12;
+  perturbed["X_WG"] = pose;
+  swept["class"] = "success";
+  swept["offset"] = {0.001, -0.002};
+  odd["outcome"] = "dropped";
+  odd["slip_m"] = -0.0;
+  odd.erase("contacts");
+  return {{0, 0, "success", target, 12.5}, {1, 0, "success", perturbed, 3.0}, {2, 0, "success", swept, 4.0},
+          {2, 1, "dropped", odd, 5.0}};
+}
+
+// A schema-3 database is refused read-only (saying how to migrate it) and left as it is; opened for writing it is
+// migrated in place, to the same records and the same digest as schema 3 computed, equal to a schema-4 database
+// written with the same results.
+TEST(ResultsDb, ASchema3DatabaseIsMigratedInPlaceToTheSameRecordsAndDigest) {
+  const auto dir = test::temp_dir();
+  const auto fresh = dir / "fresh.sqlite", old = dir / "old.sqlite";
+  const std::vector<StoredGrasp> records = schema3_grasps();
+  std::string digest;
+  {
+    ResultsDb db(fresh);
+    db.put_experiment("x", "name: x\n", {"c1"});
+    db.put_evaluation(evaluation("e1", 0.25), records);
+    db.put_cell(cell("c1", 0), {{"e1", nlohmann::json::object()}});
+    digest = db.results_digest();
+  }
+  test::write_schema3_copy(fresh, old);
+  ASSERT_EQ(user_version(old), 3);
+  EXPECT_EQ(test::schema3_digest(old), digest) << "the digest does not depend on the encoding";
+
+  const std::string err = test::error_of([&] { const ResultsDb db(old, true); });
+  EXPECT_NE(err.find("old.sqlite: results database schema 3 (grasp records as JSON text)"), std::string::npos) << err;
+  EXPECT_NE(err.find("`gripperlab migrate " + old.string() + "`"), std::string::npos) << err;
+  EXPECT_EQ(user_version(old), 3) << "a read-only open changes nothing";
+
+  const auto before = std::filesystem::file_size(old);
+  { ResultsDb migrate(old); }
+  EXPECT_EQ(user_version(old), 4);
+  EXPECT_LT(std::filesystem::file_size(old), before) << "the JSON text's pages are given back";
+  const ResultsDb db(old, true);
+  EXPECT_EQ(db.results_digest(), digest);
+  const std::vector<StoredGrasp> back = db.grasps("e1");
+  ASSERT_EQ(back.size(), records.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].record, records[i].record) << i;
+    EXPECT_EQ(back[i].record.dump(), records[i].record.dump()) << i;
+    EXPECT_EQ(back[i].outcome, records[i].outcome);
+    EXPECT_EQ(back[i].wall_ms, records[i].wall_ms);
+  }
+  EXPECT_FALSE(db.grasp_summaries("e1")[0].record.contains("contacts"));
+  EXPECT_EQ(db.grasp_summaries("e1")[0].record["X_OG"], records[0].record["X_OG"]);
 }
 
 TEST(ResultsDb, MeshKeysAreTheContentHashOfTheMesh) {

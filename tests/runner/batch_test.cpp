@@ -14,8 +14,10 @@
 #include <iterator>
 #include <map>
 #include <thread>
+#include <tuple>
 #include <cmath>
 
+#include "../report/schema3.hpp"
 #include "../test_support.hpp"
 #include "geometry/mesh_io.hpp"
 #include "geometry/shapes.hpp"
@@ -278,38 +280,55 @@ TEST(Batch, StoredGraspsRecomputeTheStoredIndices) {
   text = text.substr(0, text.find("  - {kind: slice"));  // the evaluate study only
   text.replace(text.find("grasps: 3"), 9, "grasps: 8");
   run(write_experiment(dir, text), dir / "out", 2);
-  const ResultsDb db(results_path(dir / "out"), true);
-  std::size_t checked = 0;
-  for (const std::string& key : db.experiment_cells("small"))
-    for (const CellEvaluation& ce : db.cell_evaluations(key)) {
-      const auto e = db.evaluation(ce.evaluation);
-      ASSERT_TRUE(e.has_value());
-      IndexInputs in;
-      for (const StoredGrasp& g : db.grasps(ce.evaluation))
-        (g.round == 0 ? in.grasps : in.perturbed).push_back(record_from_json(g.record));
-      in.filtered_samples = e->indices["filtered_samples"];
-      in.friction = e->summary["friction"];
-      in.V = e->indices["V"];
-      in.zeta = e->indices["zeta"];
-      in.seed = e->summary["seed"];
-      in.alignment.seed = in.seed;
-      const Indices x = compute_indices(in, parse_weights("S=1,W=1", Weights{0, 0, 0, 0, 0, 0, 0}));
-      const Indices stored = indices_from_json(e->indices);
-      EXPECT_GT(x.outcomes.total(), 0u);
-      EXPECT_EQ(x.outcomes.success, stored.outcomes.success);
-      EXPECT_EQ(x.perturbed_outcomes.success, stored.perturbed_outcomes.success);
-      for (const auto& [a, b] : {std::pair{x.S, stored.S}, {x.R, stored.R}, {x.C, stored.C}, {x.W, stored.W},
-                                 {x.A, stored.A}}) {
-        EXPECT_EQ(a.n, b.n);
-        // Poses are stored as quaternions, so alignment may differ in the last bits; counts are exact.
-        EXPECT_NEAR(a.value, b.value, 1e-9);
-        EXPECT_NEAR(a.low, b.low, 1e-9);
-        EXPECT_NEAR(a.high, b.high, 1e-9);
+  // The same results as a schema-3 database (records as JSON text), migrated: the indices recomputed from its
+  // grasps are the same to the bit.
+  const auto old = dir / "schema3.sqlite";
+  test::write_schema3_copy(results_path(dir / "out"), old);
+  { ResultsDb migrate(old); }
+  auto recompute = [](const ResultsDb& db) {
+    std::vector<std::pair<Indices, Indices>> v;  // recomputed, stored
+    for (const std::string& key : db.experiment_cells("small"))
+      for (const CellEvaluation& ce : db.cell_evaluations(key)) {
+        const auto e = db.evaluation(ce.evaluation);
+        EXPECT_TRUE(e.has_value());
+        IndexInputs in;
+        for (const StoredGrasp& g : db.grasps(ce.evaluation))
+          (g.round == 0 ? in.grasps : in.perturbed).push_back(record_from_json(g.record));
+        in.filtered_samples = e->indices["filtered_samples"];
+        in.friction = e->summary["friction"];
+        in.V = e->indices["V"];
+        in.zeta = e->indices["zeta"];
+        in.seed = e->summary["seed"];
+        in.alignment.seed = in.seed;
+        v.emplace_back(compute_indices(in, parse_weights("S=1,W=1", Weights{0, 0, 0, 0, 0, 0, 0})),
+                       indices_from_json(e->indices));
       }
-      EXPECT_NEAR(x.Q, stored.Q, 1e-9);
-      ++checked;
+    return v;
+  };
+  const auto fresh = recompute(ResultsDb(results_path(dir / "out"), true));
+  const auto migrated = recompute(ResultsDb(old, true));
+  ASSERT_EQ(fresh.size(), 2u);
+  ASSERT_EQ(migrated.size(), fresh.size());
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    const auto& [x, stored] = fresh[i];
+    EXPECT_GT(x.outcomes.total(), 0u);
+    EXPECT_EQ(x.outcomes.success, stored.outcomes.success);
+    EXPECT_EQ(x.perturbed_outcomes.success, stored.perturbed_outcomes.success);
+    const Indices& m = migrated[i].first;
+    for (const auto& [a, b, c] : {std::tuple{x.S, stored.S, m.S}, {x.R, stored.R, m.R}, {x.C, stored.C, m.C},
+                                  {x.W, stored.W, m.W}, {x.A, stored.A, m.A}}) {
+      EXPECT_EQ(a.n, b.n);
+      // Poses are stored as quaternions, so alignment may differ in the last bits; counts are exact.
+      EXPECT_NEAR(a.value, b.value, 1e-9);
+      EXPECT_NEAR(a.low, b.low, 1e-9);
+      EXPECT_NEAR(a.high, b.high, 1e-9);
+      EXPECT_EQ(c.value, a.value);  // from the migrated records, to the bit
+      EXPECT_EQ(c.low, a.low);
+      EXPECT_EQ(c.high, a.high);
     }
-  EXPECT_EQ(checked, 2u);
+    EXPECT_NEAR(x.Q, stored.Q, 1e-9);
+    EXPECT_EQ(m.Q, x.Q);
+  }
 }
 
 // One design for a part family: the objective is the weighted geometric mean of each member's stored Q (recomputed

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "../report/schema3.hpp"
 #include "../test_support.hpp"
 #include "gripperlab_process.hpp"
 
@@ -52,6 +53,37 @@ TEST(ExitCodes, AFolderThatCannotBeMadeIsAnIoError) {
   EXPECT_EQ(lines(r.err), 1u) << r.err;
   const CommandResult stl = run_gripperlab(cat("finger --export ", (dir / "plain-file" / "f").string()));
   EXPECT_EQ(stl.status, kExitIoError) << stl.err;
+}
+
+// An older database read by a command that only reads (exit 2, one line saying how to migrate it), then migrated
+// (exit 0) and read; `migrate` of a missing file or of a file that is no database is bad input too.
+TEST(ExitCodes, ASchema3DatabaseIsRefusedReadOnlyUntilMigrated) {
+  const auto dir = test::temp_dir();
+  const std::string exp = tiny_experiment(dir);
+  ASSERT_EQ(run_gripperlab(cat("run ", exp, " --no-report --out ", (dir / "new").string())).status, kExitOk);
+  const auto old = dir / "old.sqlite";
+  test::write_schema3_copy(dir / "new" / "results.sqlite", old);
+  for (const char* reader : {"export %s --digest", "report %s --out r.html", "compare %s %s"}) {
+    std::string args = reader;
+    for (std::size_t at; (at = args.find("%s")) != std::string::npos;) args.replace(at, 2, old.string());
+    const CommandResult r = run_gripperlab(args);
+    EXPECT_EQ(r.status, kExitBadInput) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("schema 3 (grasp records as JSON text)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("gripperlab migrate " + old.string()), std::string::npos) << r.err;
+  }
+  const CommandResult m = run_gripperlab(cat("migrate ", old.string()));
+  EXPECT_EQ(m.status, kExitOk) << m.err;
+  EXPECT_NE(m.out.find("schema 4"), std::string::npos) << m.out;
+  EXPECT_EQ(run_gripperlab(cat("export ", old.string(), " --digest")).out,
+            run_gripperlab(cat("export ", (dir / "new").string(), " --digest")).out);
+  std::ofstream(dir / "text.sqlite") << "not a database, but long enough to be read as one's header...........\n";
+  for (const auto& bad : {dir / "missing.sqlite", dir / "text.sqlite"}) {
+    const CommandResult r = run_gripperlab(cat("migrate ", bad.string()));
+    EXPECT_EQ(r.status, kExitBadInput) << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(bad.string()), std::string::npos) << r.err;
+  }
 }
 
 // A full disk at a database write, half-way through: exit 4 naming the database, and what was committed is kept, so

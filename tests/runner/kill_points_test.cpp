@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../report/schema3.hpp"
 #include "../test_support.hpp"
 #include "gripperlab_process.hpp"
 
@@ -129,6 +130,40 @@ TEST_F(KillPoints, AMergeKilledAtAnyWriteMergesToTheSameResults) {
   }
   EXPECT_GE(landed, static_cast<int>(points.size()) - 1);
   std::printf("kill points: merge, %zu of %d writes tried, %d kills landed, all merged to the digest\n",
+              points.size(), total, landed);
+}
+
+// A schema-3 database (grasp records as JSON text) of the same run, migrated; a migration killed at any write leaves
+// either the schema-3 database or the migrated one (one transaction, then a VACUUM), and `migrate` run again gives
+// the digest of the run itself.
+TEST_F(KillPoints, AMigrationKilledAtAnyWriteMigratesToTheSameResults) {
+  const auto reference = dir_ / "reference";
+  ASSERT_EQ(run_gripperlab(cat("run ", exp_, " --no-report --out ", reference.string())).status, 0);
+  const std::string expected = digest_of(reference);
+  const auto old = dir_ / "old.sqlite";
+  test::write_schema3_copy(reference / "results.sqlite", old);
+  auto fresh_copy = [&](const std::filesystem::path& to) {
+    std::filesystem::remove(to);
+    std::filesystem::copy_file(old, to);
+    return to;
+  };
+  const auto counted = fresh_copy(dir_ / "counted.sqlite");
+  const int total = count_writes(cat("migrate ", counted.string()), dir_ / "trace");
+  ASSERT_GT(total, 20);
+  ASSERT_EQ(digest_of(counted), expected);
+  int landed = 0;
+  const std::vector<int> points = kill_points(total, 20, 6);
+  for (const int n : points) {
+    const auto file = fresh_copy(dir_ / cat("migrated-", n, ".sqlite"));
+    const std::string args = cat("migrate ", file.string());
+    landed += killed_at(args, n) ? 1 : 0;
+    const CommandResult again = run_gripperlab(args);
+    ASSERT_EQ(again.status, 0) << "killed at write " << n << " of " << total << ": " << again.err;
+    EXPECT_EQ(digest_of(file), expected) << "killed at write " << n << " of " << total;
+    for (const char* end : {"", "-wal", "-shm"}) std::filesystem::remove(file.string() + end);
+  }
+  EXPECT_GE(landed, static_cast<int>(points.size()) - 1);
+  std::printf("kill points: migrate, %zu of %d writes tried, %d kills landed, all migrated to the digest\n",
               points.size(), total, landed);
 }
 
