@@ -198,6 +198,11 @@ void require_schema(const std::filesystem::path& file, std::int64_t version, boo
 void migrate_from_3(sqlite3* db, const std::function<void(const char*)>& exec) {
   {
     Transaction t(db);
+    {  // another process may have migrated it while this one waited for the lock
+      Statement version(db, "PRAGMA user_version");
+      version.step();
+      if (version.integer(0) != kMigratableVersion) return;
+    }
     exec("ALTER TABLE grasps RENAME TO grasps_v3");
     exec(grasps_schema().c_str());
     Statement read(db, "SELECT evaluation, round, position, outcome, record, wall_ms FROM grasps_v3");

@@ -110,7 +110,7 @@ target_link_libraries(write_seed_corpus PRIVATE fuzz_targets gripperlab_warnings
 set(GRIPPERLAB_TEST_LIBS fuzz_targets runner)
 gripperlab_test(fuzz_tests fuzz/fuzz_regressions_test.cpp)
 if(GRIPPERLAB_FUZZ)
-  foreach(target mesh design task scene experiment)
+  foreach(target mesh design task scene experiment grasp_record)
     add_executable(fuzz_${target} fuzz/libfuzzer_main.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE GLAB_FUZZ_TARGET="${target}")
     target_link_libraries(fuzz_${target} PRIVATE fuzz_targets gripperlab_warnings)

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <atomic>
 #include <fstream>
+#include <thread>
 
 #include "../test_support.hpp"
 #include "schema3.hpp"
@@ -393,6 +395,48 @@ TEST(ResultsDb, ASchema3DatabaseIsMigratedInPlaceToTheSameRecordsAndDigest) {
   }
   EXPECT_FALSE(db.grasp_summaries("e1")[0].record.contains("contacts"));
   EXPECT_EQ(db.grasp_summaries("e1")[0].record["X_OG"], records[0].record["X_OG"]);
+}
+
+// Two writers that open the same schema-3 database at once (two shards' runs, a run and a merge): one migrates it,
+// the other finds it migrated once it has the lock, and neither fails. Both read the version before either migrates,
+// so the second must check again under the lock.
+TEST(ResultsDb, TwoWritersOpeningASchema3DatabaseAtOnceMigrateItOnce) {
+  const auto dir = test::temp_dir();
+  const auto fresh = dir / "fresh.sqlite", old = dir / "old.sqlite";
+  std::vector<StoredGrasp> many;
+  for (int i = 0; i < 2000; ++i) {  // enough that a migration takes long enough for both to read the version first
+    StoredGrasp g = schema3_grasps()[static_cast<std::size_t>(i % 4)];
+    g.round = i % 3;
+    g.position = i;
+    many.push_back(std::move(g));
+  }
+  std::string digest;
+  {
+    ResultsDb db(fresh);
+    db.put_experiment("x", "name: x\n", {"c1"});
+    db.put_evaluation(evaluation("e1", 0.25), many);
+    db.put_cell(cell("c1", 0), {{"e1", nlohmann::json::object()}});
+    digest = db.results_digest();
+  }
+  test::write_schema3_copy(fresh, old);
+  std::atomic<int> ready{0};
+  std::string errors[2];
+  auto open = [&](int i) {
+    ++ready;
+    while (ready < 2) std::this_thread::yield();
+    try {
+      ResultsDb db(old);
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+    }
+  };
+  std::thread a(open, 0), b(open, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(errors[0], "");
+  EXPECT_EQ(errors[1], "");
+  EXPECT_EQ(user_version(old), 4);
+  EXPECT_EQ(ResultsDb(old, true).results_digest(), digest);
 }
 
 TEST(ResultsDb, MeshKeysAreTheContentHashOfTheMesh) {
