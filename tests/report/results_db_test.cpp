@@ -355,6 +355,15 @@ std::vector<StoredGrasp> schema3_grasps() {
           {2, 1, "dropped", odd, 5.0}};
 }
 
+// A schema-4 database of one cell whose evaluation holds `grasps`; its digest.
+std::string write_one_cell(const std::filesystem::path& file, const std::vector<StoredGrasp>& grasps) {
+  ResultsDb db(file);
+  db.put_experiment("x", "name: x\n", {"c1"});
+  db.put_evaluation(evaluation("e1", 0.25), grasps);
+  db.put_cell(cell("c1", 0), {{"e1", nlohmann::json::object()}});
+  return db.results_digest();
+}
+
 // A schema-3 database is refused read-only (saying how to migrate it) and left as it is; opened for writing it is
 // migrated in place, to the same records and the same digest as schema 3 computed, equal to a schema-4 database
 // written with the same results.
@@ -362,14 +371,7 @@ TEST(ResultsDb, ASchema3DatabaseIsMigratedInPlaceToTheSameRecordsAndDigest) {
   const auto dir = test::temp_dir();
   const auto fresh = dir / "fresh.sqlite", old = dir / "old.sqlite";
   const std::vector<StoredGrasp> records = schema3_grasps();
-  std::string digest;
-  {
-    ResultsDb db(fresh);
-    db.put_experiment("x", "name: x\n", {"c1"});
-    db.put_evaluation(evaluation("e1", 0.25), records);
-    db.put_cell(cell("c1", 0), {{"e1", nlohmann::json::object()}});
-    digest = db.results_digest();
-  }
+  const std::string digest = write_one_cell(fresh, records);
   test::write_schema3_copy(fresh, old);
   ASSERT_EQ(user_version(old), 3);
   EXPECT_EQ(test::schema3_digest(old), digest) << "the digest does not depend on the encoding";
@@ -410,14 +412,7 @@ TEST(ResultsDb, TwoWritersOpeningASchema3DatabaseAtOnceMigrateItOnce) {
     g.position = i;
     many.push_back(std::move(g));
   }
-  std::string digest;
-  {
-    ResultsDb db(fresh);
-    db.put_experiment("x", "name: x\n", {"c1"});
-    db.put_evaluation(evaluation("e1", 0.25), many);
-    db.put_cell(cell("c1", 0), {{"e1", nlohmann::json::object()}});
-    digest = db.results_digest();
-  }
+  const std::string digest = write_one_cell(fresh, many);
   test::write_schema3_copy(fresh, old);
   std::atomic<int> ready{0};
   std::string errors[2];
