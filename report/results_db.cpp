@@ -49,11 +49,6 @@ std::string record_column_list() {
   for (const grasp_codec::Column& c : grasp_codec::record_columns()) s += (s.empty() ? "" : ", ") + c.name;
   return s;
 }
-std::string record_parameters() {
-  std::string s;
-  for (std::size_t i = 0; i < grasp_codec::record_columns().size(); ++i) s += ", ?";
-  return s;
-}
 
 // The database's file, for messages: every error names it.
 std::string file_of(sqlite3* db) {
@@ -178,6 +173,26 @@ class Transaction {
   bool done_ = false;
 };
 
+// A grasp row's INSERT (OR IGNORE: a restarted run doubles nothing), and one grasp written through it.
+std::string insert_grasp_sql() {
+  std::string parameters;
+  for (std::size_t i = 0; i < grasp_codec::record_columns().size(); ++i) parameters += ", ?";
+  return "INSERT OR IGNORE INTO grasps(evaluation, round, position, outcome, " + record_column_list() +
+         ", wall_ms) VALUES(?, ?, ?, ?" + parameters + ", ?)";
+}
+void write_grasp(Statement& insert, const std::string& evaluation, const StoredGrasp& g) {
+  insert.bind(1, evaluation).bind(2, g.round).bind(3, g.position).bind(4, g.outcome);
+  const std::vector<grasp_codec::Value> values = grasp_codec::encode(g.outcome, g.record);
+  for (std::size_t i = 0; i < values.size(); ++i) insert.bind(static_cast<int>(5 + i), values[i]);
+  insert.bind(static_cast<int>(5 + values.size()), g.wall_ms).run();
+}
+// The record's columns of a row read with record_column_list() from column `first` on.
+std::vector<grasp_codec::Value> record_values(const Statement& row, int first) {
+  std::vector<grasp_codec::Value> values(grasp_codec::record_columns().size());
+  for (std::size_t c = 0; c < values.size(); ++c) values[c] = row.value(first + static_cast<int>(c));
+  return values;
+}
+
 // Refuses a schema this gripperlab cannot read as it is. A schema-3 database is migrated when opened for writing
 // (`gripperlab migrate`); read-only, it is refused with how to migrate it.
 void require_schema(const std::filesystem::path& file, std::int64_t version, bool read_only) {
@@ -206,18 +221,14 @@ void migrate_from_3(sqlite3* db, const std::function<void(const char*)>& exec) {
     exec("ALTER TABLE grasps RENAME TO grasps_v3");
     exec(grasps_schema().c_str());
     Statement read(db, "SELECT evaluation, round, position, outcome, record, wall_ms FROM grasps_v3");
-    Statement write(db, "INSERT INTO grasps(evaluation, round, position, outcome, " + record_column_list() +
-                            ", wall_ms) VALUES(?, ?, ?, ?" + record_parameters() + ", ?)");
+    Statement write(db, insert_grasp_sql());
     while (read.step()) {
-      const nlohmann::json record = read.json(4);
-      if (!record.is_object())
+      const StoredGrasp g{static_cast<int>(read.integer(1)), static_cast<int>(read.integer(2)), read.text(3),
+                          read.json(4), read.real(5)};
+      if (!g.record.is_object())
         throw InputError(file_of(db) + ": a stored record is not a JSON object; rule: a results database gripperlab "
                          "wrote (the file is damaged)");
-      const std::string outcome = read.text(3);
-      write.bind(1, read.text(0)).bind(2, read.integer(1)).bind(3, read.integer(2)).bind(4, outcome);
-      const std::vector<grasp_codec::Value> values = grasp_codec::encode(outcome, record);
-      for (std::size_t i = 0; i < values.size(); ++i) write.bind(static_cast<int>(5 + i), values[i]);
-      write.bind(static_cast<int>(5 + values.size()), read.real(5)).run();
+      write_grasp(write, read.text(0), g);
     }
     exec("DROP TABLE grasps_v3");
     exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
@@ -356,14 +367,8 @@ void ResultsDb::put_evaluation(const StoredEvaluation& e, const std::vector<Stor
       .bind(5, e.summary.dump())
       .bind(6, e.seconds)
       .run();
-  Statement g(db_, "INSERT OR IGNORE INTO grasps(evaluation, round, position, outcome, " + record_column_list() +
-                       ", wall_ms) VALUES(?, ?, ?, ?" + record_parameters() + ", ?)");
-  for (const StoredGrasp& x : grasps) {
-    g.bind(1, e.key).bind(2, x.round).bind(3, x.position).bind(4, x.outcome);
-    const std::vector<grasp_codec::Value> values = grasp_codec::encode(x.outcome, x.record);
-    for (std::size_t i = 0; i < values.size(); ++i) g.bind(static_cast<int>(5 + i), values[i]);
-    g.bind(static_cast<int>(5 + values.size()), x.wall_ms).run();
-  }
+  Statement g(db_, insert_grasp_sql());
+  for (const StoredGrasp& x : grasps) write_grasp(g, e.key, x);
   Statement k(db_, "INSERT OR IGNORE INTO keyframes(evaluation, round, position, outcome, layout, frames) "
                    "VALUES(?, ?, ?, ?, ?, ?)");
   for (const StoredKeyframes& x : keyframes) {
@@ -391,14 +396,12 @@ std::vector<StoredGrasp> ResultsDb::read_grasps(const std::string& evaluation_ke
   Statement s(db_, "SELECT round, position, outcome, " + record_column_list() +
                        ", wall_ms FROM grasps WHERE evaluation = ? ORDER BY round, position");
   s.bind(1, evaluation_key);
-  const int columns = static_cast<int>(grasp_codec::record_columns().size());
+  const int wall_ms = 3 + static_cast<int>(grasp_codec::record_columns().size());
   std::vector<StoredGrasp> v;
-  std::vector<grasp_codec::Value> values(static_cast<std::size_t>(columns));
   while (s.step()) {
-    for (int c = 0; c < columns; ++c) values[static_cast<std::size_t>(c)] = s.value(3 + c);
     const std::string outcome = s.text(2);
     v.push_back({static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1)), outcome,
-                 grasp_codec::decode(outcome, values, contacts, path_.string()), s.real(3 + columns)});
+                 grasp_codec::decode(outcome, record_values(s, 3), contacts, path_.string()), s.real(wall_ms)});
   }
   return v;
 }
@@ -543,11 +546,9 @@ std::string ResultsDb::results_digest() const {
   {  // each record as the JSON text it is (grasp_codec), whatever columns hold it
     Statement s(db_, "SELECT evaluation, round, position, outcome, " + record_column_list() +
                          " FROM grasps ORDER BY evaluation, round, position");
-    std::vector<grasp_codec::Value> values(grasp_codec::record_columns().size());
     while (s.step()) {
       for (int c = 0; c < 4; ++c) all.add(s.text(c)).add("\x1f");
-      for (std::size_t c = 0; c < values.size(); ++c) values[c] = s.value(4 + static_cast<int>(c));
-      all.add(grasp_codec::decode(s.text(3), values, true, path_.string()).dump()).add("\x1f").add("\x1e");
+      all.add(grasp_codec::decode(s.text(3), record_values(s, 4), true, path_.string()).dump()).add("\x1f").add("\x1e");
     }
     all.add("\x1d");
   }
