@@ -26,28 +26,33 @@ nlohmann::json contact_json(const GraspRecord& r, std::size_t c) {
           {"finger", r.contact_finger[c]}};
 }
 
+// Every field of the record but its contacts.
+nlohmann::json record_fields_json(const GraspRecord& r) {
+  return {{"outcome", outcome_name(r.outcome)},
+          {"end_reason", r.end_reason},
+          {"X_GO_before", pose_to_json(r.X_GO_before)},
+          {"X_GO_after", pose_to_json(r.X_GO_after)},
+          {"interference", r.interference},
+          {"slip_m", r.slip},
+          {"hold_creep_m", r.hold_creep},
+          {"lift_gain_m", r.lift_gain},
+          {"wrench_epsilon", r.wrench.epsilon},
+          {"wrench_volume", r.wrench.volume},
+          {"sim_time_s", r.sim_time},
+          {"steps", r.steps},
+          {"phase_steps",
+           {{"approach", r.phase_steps[0]},
+            {"close", r.phase_steps[1]},
+            {"lift", r.phase_steps[2]},
+            {"hold", r.phase_steps[3]}}},
+          {"wall_ms", r.wall_ms},
+          {"max_penetration_m", r.max_penetration}};
+}
+
 }  // namespace
 
 nlohmann::json record_to_json(const GraspRecord& r) {
-  nlohmann::json g = {{"outcome", outcome_name(r.outcome)},
-                      {"end_reason", r.end_reason},
-                      {"X_GO_before", pose_to_json(r.X_GO_before)},
-                      {"X_GO_after", pose_to_json(r.X_GO_after)},
-                      {"interference", r.interference},
-                      {"slip_m", r.slip},
-                      {"hold_creep_m", r.hold_creep},
-                      {"lift_gain_m", r.lift_gain},
-                      {"wrench_epsilon", r.wrench.epsilon},
-                      {"wrench_volume", r.wrench.volume},
-                      {"sim_time_s", r.sim_time},
-                      {"steps", r.steps},
-                      {"phase_steps",
-                       {{"approach", r.phase_steps[0]},
-                        {"close", r.phase_steps[1]},
-                        {"lift", r.phase_steps[2]},
-                        {"hold", r.phase_steps[3]}}},
-                      {"wall_ms", r.wall_ms},
-                      {"max_penetration_m", r.max_penetration}};
+  nlohmann::json g = record_fields_json(r);
   for (std::size_t c = 0; c < r.object_contacts.size(); ++c) g["contacts"].push_back(contact_json(r, c));
   return g;
 }
@@ -192,11 +197,10 @@ std::string indices_summary(const Indices& x) {
 }
 
 StoredGrasp stored_grasp(int round, int position, const GraspRecord& r, const nlohmann::json& extra) {
-  nlohmann::json j = record_to_json(r);
+  nlohmann::json j = record_fields_json(r);
   j.erase("wall_ms");
   // Of the final contacts, a success keeps those W's hull was built from; the rest are read by nothing and were
   // nine tenths of a record (docs/results-format.md).
-  j.erase("contacts");
   if (r.outcome == Outcome::success)
     for (std::size_t c : r.wrench_contacts) j["wrench_contacts"].push_back(contact_json(r, c));
   j.update(extra);
