@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <png.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -74,18 +75,35 @@ Camera frame_items(const std::vector<DrawItem>& items, const Eigen::Vector3d& di
   return c;
 }
 
+namespace {
+
+// One off-screen context per thread, made at its first picture: making a context costs llvmpipe its shader
+// compilation, tens of ms, more than a small picture's drawing. Each picture sets all the state it draws with.
+struct ThreadContext {
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  ThreadContext() {
+    if (!ctx) throw std::runtime_error("OSMesa: cannot create an off-screen context");
+  }
+  ~ThreadContext() { OSMesaDestroyContext(ctx); }
+  ThreadContext(const ThreadContext&) = delete;
+  ThreadContext& operator=(const ThreadContext&) = delete;
+};
+
+ThreadContext& thread_context() {
+  thread_local ThreadContext context;
+  return context;
+}
+
+}  // namespace
+
 Image render(const std::vector<DrawItem>& items, const Camera& camera, int width, int height, Rgb background) {
   GLAB_ASSERT(width > 0 && height > 0);
   Image img;
   img.width = width;
   img.height = height;
   std::vector<unsigned char> buffer(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (!ctx) throw std::runtime_error("OSMesa: cannot create an off-screen context");
-  if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(ctx);
+  if (!OSMesaMakeCurrent(thread_context().ctx, buffer.data(), GL_UNSIGNED_BYTE, width, height))
     throw std::runtime_error("OSMesa: cannot bind the off-screen buffer");
-  }
   glViewport(0, 0, width, height);
   glClearColor(background.r, background.g, background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -114,21 +132,27 @@ Image render(const std::vector<DrawItem>& items, const Camera& camera, int width
   const Eigen::Matrix4d V = look_at(camera);
   glLoadMatrixd(V.data());
   for (const DrawItem& it : items) {
+    // The mesh goes in its own frame, X_WM on the model-view stack: GL transforms the vertices, and GL_NORMALIZE
+    // keeps the (rigidly turned) normals unit.
+    glPushMatrix();
+    const Eigen::Matrix4d M = it.X_WM.matrix();
+    glMultMatrixd(M.data());
     glColor3f(it.color.r, it.color.g, it.color.b);
     glBegin(GL_TRIANGLES);
     const TriangleMesh& m = *it.mesh;
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-      const Eigen::Vector3d n = it.X_WM.linear() * m.face_normal(f);
-      glNormal3d(n.x(), n.y(), n.z());
-      for (int k : m.faces[f]) {
-        const Eigen::Vector3d p = it.X_WM * m.vertices[static_cast<std::size_t>(k)];
-        glVertex3d(p.x(), p.y(), p.z());
-      }
+    const double* v = m.vertices.empty() ? nullptr : m.vertices.front().data();
+    for (const std::array<int, 3>& t : m.faces) {
+      const double *a = v + 3 * t[0], *b = v + 3 * t[1], *c = v + 3 * t[2];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      glNormal3d(u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]);
+      glVertex3dv(a);
+      glVertex3dv(b);
+      glVertex3dv(c);
     }
     glEnd();
+    glPopMatrix();
   }
   glFinish();
-  OSMesaDestroyContext(ctx);
   // OSMesa's rows run bottom to top.
   img.rgba.resize(buffer.size());
   const std::size_t row = static_cast<std::size_t>(width) * 4;

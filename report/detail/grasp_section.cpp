@@ -15,7 +15,6 @@ using nlohmann::json;
 
 const char* const kOutcomes[] = {"success", "interference", "dropped", "slipped", "missed", "collision", "unstable"};
 constexpr std::size_t kFilmFrames = 12;  // at most, each phase boundary among them
-constexpr int kFilmWidth = 320, kFilmHeight = 240;
 
 std::string fmt(const char* format, double v) {
   char buf[64];
@@ -227,10 +226,11 @@ std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, const std::ve
       continue;
     }
     const std::vector<std::string> end_uri =
-        pictures.keyframes(def["scene"], def["fingers"], k, {k.frames.size() - 1}, 480, 360);
+        pictures.keyframes(def["scene"], def["fingers"], k, {k.frames.size() - 1}, pictures.width(), pictures.height());
     const std::vector<std::size_t> which = film_frames(k.frames);
     const std::vector<std::string> uris =
-        pictures.keyframes(def["scene"], def["fingers"], k, which, kFilmWidth, kFilmHeight);
+        pictures.keyframes(def["scene"], def["fingers"], k, which, pictures.width() * 2 / 3,
+                           pictures.height() * 2 / 3);
     out += "<figure class=\"end-state\"><img src=\"" + end_uri.front() + "\" alt=\"end state\"><figcaption>" + title +
            ", its end state (" + esc(frame_title(k.frames.back())) + "): " + rule + ".</figcaption></figure>";
     out += filmstrip(k, which, uris, "Keyframes of the same grasp: " + std::to_string(which.size()) + " of " +

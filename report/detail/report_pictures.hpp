@@ -17,6 +17,8 @@ Rgb outcome_rgb(const std::string& outcome);
 class Pictures {
  public:
   Pictures(const ResultsDb& db, int width, int height) : db_(db), width_(width), height_(height) {}
+  int width() const { return width_; }  // of every picture but the filmstrips' (two thirds of it)
+  int height() const { return height_; }
   // Each returns a PNG data URI, or "" when the cell has no geometry stored.
   std::string scene(const nlohmann::json& scene);
   std::string fingers(const nlohmann::json& fingers);
