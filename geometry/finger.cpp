@@ -1,6 +1,7 @@
 #include "geometry/finger.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string_view>
 #include <map>
@@ -195,6 +196,97 @@ void validate(const FingerDesign& d) {
   }
 }
 
+namespace {
+
+using Polygon = detail::ConvexPolygon;
+
+// Whether p lies on a side of the finger's outline: 0 y = -depth/2, 1 x = length, 2 y = +depth/2, 3 x = 0.
+bool on_side(const FingerDesign& d, const Eigen::Vector2d& p, int side) {
+  switch (side) {
+    case 0: return p.y() == -d.depth / 2;
+    case 1: return p.x() == d.length;
+    case 2: return p.y() == d.depth / 2;
+    default: return p.x() == 0.0;
+  }
+}
+
+// The face cells' points on each side of the outline, counter-clockwise: the side walls and the back must use all of
+// them, or the mesh would have T-junctions.
+std::array<std::vector<Eigen::Vector2d>, 4> outline_points(const FingerDesign& d, const std::vector<Polygon>& cells) {
+  std::array<std::vector<Eigen::Vector2d>, 4> sides;
+  std::map<std::pair<double, double>, Eigen::Vector2d> unique;
+  for (const auto& cell : cells)
+    for (const auto& p : cell) unique.emplace(std::make_pair(p.x(), p.y()), p);
+  for (const auto& [key, p] : unique)
+    for (int s = 0; s < 4; ++s)
+      if (on_side(d, p, s)) sides[static_cast<std::size_t>(s)].push_back(p);
+  for (int s = 0; s < 4; ++s)
+    std::sort(sides[static_cast<std::size_t>(s)].begin(), sides[static_cast<std::size_t>(s)].end(),
+              [s](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+                switch (s) {
+                  case 0: return a.x() < b.x();
+                  case 1: return a.y() < b.y();
+                  case 2: return a.x() > b.x();
+                  default: return a.y() > b.y();
+                }
+              });
+  return sides;
+}
+
+int add_vertex(TriangleMesh& m, const Eigen::Vector2d& p, double z) {
+  m.vertices.emplace_back(p.x(), p.y(), z);
+  return static_cast<int>(m.vertices.size()) - 1;
+}
+
+// A convex cell at heights z_of(p), its triangles facing +z when `upward`: fanned from its first corner, or from its
+// centroid when three corners are (nearly) in line, which a fan from a corner would turn into slivers.
+template <typename Height>
+void fan(TriangleMesh& m, const std::vector<Eigen::Vector2d>& poly, Height&& z_of, bool upward) {
+  const std::size_t n = poly.size();
+  bool strictly_convex = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = poly[(i + n - 1) % n], b = poly[i], c = poly[(i + 1) % n];
+    const double cr = (b - a).x() * (c - b).y() - (b - a).y() * (c - b).x();
+    if (cr <= 1e-6 * (b - a).norm() * (c - b).norm()) strictly_convex = false;
+  }
+  std::vector<int> ids;
+  for (const auto& p : poly) ids.push_back(add_vertex(m, p, z_of(p)));
+  auto emit = [&](int a, int b, int c) {
+    if (upward) m.faces.push_back({a, b, c});
+    else m.faces.push_back({a, c, b});
+  };
+  if (strictly_convex) {
+    for (std::size_t i = 1; i + 1 < n; ++i) emit(ids[0], ids[i], ids[i + 1]);
+    return;
+  }
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& p : poly) c += p;
+  c /= static_cast<double>(n);
+  const int ci = add_vertex(m, c, z_of(c));
+  for (std::size_t i = 0; i < n; ++i) emit(ci, ids[i], ids[(i + 1) % n]);
+}
+
+// A back cell with the outline points of `sides` inserted on its outer edges.
+std::vector<Eigen::Vector2d> with_side_points(const FingerDesign& d, const Polygon& cell,
+                                              const std::array<std::vector<Eigen::Vector2d>, 4>& sides) {
+  std::vector<Eigen::Vector2d> poly;
+  for (std::size_t i = 0; i < cell.size(); ++i) {
+    const Eigen::Vector2d p = cell[i], q = cell[(i + 1) % cell.size()];
+    poly.push_back(p);
+    for (int s = 0; s < 4; ++s) {
+      if (!on_side(d, p, s) || !on_side(d, q, s)) continue;
+      const Eigen::Vector2d dir = q - p;
+      for (const auto& r : sides[static_cast<std::size_t>(s)]) {
+        const double t = (r - p).dot(dir) / dir.squaredNorm();
+        if (t > 1e-12 && t < 1 - 1e-12) poly.push_back(r);
+      }
+    }
+  }
+  return poly;
+}
+
+}  // namespace
+
 TriangleMesh make_finger_mesh(const FingerDesign& d, const FingerMeshOptions& options) {
   validate(d);
   if (!(options.face_resolution > 0) || !std::isfinite(options.face_resolution))
@@ -211,96 +303,20 @@ TriangleMesh make_finger_mesh(const FingerDesign& d, const FingerMeshOptions& op
   for (int j = 1; j < ny; ++j) face_lines.push_back({Eigen::Vector2d(0, 1), -half + d.depth * j / ny});
   const auto face_cells = detail::split_by_lines(outline(d), face_lines, eps);
   const auto back_cells = detail::split_by_lines(outline(d), back_lines, eps);
+  const std::array<std::vector<Eigen::Vector2d>, 4> sides = outline_points(d, face_cells);
 
-  TriangleMesh raw;
-  auto vertex = [&](const Eigen::Vector2d& p, double z) {
-    raw.vertices.emplace_back(p.x(), p.y(), z);
-    return static_cast<int>(raw.vertices.size()) - 1;
-  };
   auto face_z = [&](const Eigen::Vector2d& p) { return finger_face(d, p.x(), p.y()); };
   auto back_z = [&](const Eigen::Vector2d& p) { return finger_back(d, p.x()); };
-
-  // The outline's points, per side, counter-clockwise: side walls and the back must use all of them.
-  auto side_of = [&](const Eigen::Vector2d& p, int side) {
-    switch (side) {
-      case 0: return p.y() == -half;
-      case 1: return p.x() == d.length;
-      case 2: return p.y() == half;
-      default: return p.x() == 0.0;
-    }
-  };
-  std::vector<Eigen::Vector2d> sides[4];
-  {
-    std::map<std::pair<double, double>, Eigen::Vector2d> unique;
-    for (const auto& cell : face_cells)
-      for (const auto& p : cell) unique.emplace(std::make_pair(p.x(), p.y()), p);
-    for (const auto& [key, p] : unique)
-      for (int s = 0; s < 4; ++s)
-        if (side_of(p, s)) sides[s].push_back(p);
-    auto along = [](int s) {
-      return [s](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-        switch (s) {
-          case 0: return a.x() < b.x();
-          case 1: return a.y() < b.y();
-          case 2: return a.x() > b.x();
-          default: return a.y() > b.y();
-        }
-      };
-    };
-    for (int s = 0; s < 4; ++s) std::sort(sides[s].begin(), sides[s].end(), along(s));
-  }
-
-  // Grasping face (z = face(), seen from below): fan each convex cell.
-  auto fan = [&](const std::vector<Eigen::Vector2d>& poly, auto&& z_of, bool upward) {
-    const std::size_t n = poly.size();
-    bool strictly_convex = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d a = poly[(i + n - 1) % n], b = poly[i], c = poly[(i + 1) % n];
-      const double cr = (b - a).x() * (c - b).y() - (b - a).y() * (c - b).x();
-      if (cr <= 1e-6 * (b - a).norm() * (c - b).norm()) strictly_convex = false;
-    }
-    std::vector<int> ids;
-    for (const auto& p : poly) ids.push_back(vertex(p, z_of(p)));
-    auto emit = [&](int a, int b, int c) {
-      if (upward) raw.faces.push_back({a, b, c});
-      else raw.faces.push_back({a, c, b});
-    };
-    if (strictly_convex) {
-      for (std::size_t i = 1; i + 1 < n; ++i) emit(ids[0], ids[i], ids[i + 1]);
-    } else {
-      Eigen::Vector2d c = Eigen::Vector2d::Zero();
-      for (const auto& p : poly) c += p;
-      c /= static_cast<double>(n);
-      const int ci = vertex(c, z_of(c));
-      for (std::size_t i = 0; i < n; ++i) emit(ci, ids[i], ids[(i + 1) % n]);
-    }
-  };
-  for (const auto& cell : face_cells) fan(cell, face_z, false);
-
-  // Back (z = back()): coarse cells, with the outline points of the face inserted on their outer edges.
-  for (const auto& cell : back_cells) {
-    std::vector<Eigen::Vector2d> poly;
-    for (std::size_t i = 0; i < cell.size(); ++i) {
-      const Eigen::Vector2d p = cell[i], q = cell[(i + 1) % cell.size()];
-      poly.push_back(p);
-      for (int s = 0; s < 4; ++s) {
-        if (!side_of(p, s) || !side_of(q, s)) continue;
-        const Eigen::Vector2d dir = q - p;
-        for (const auto& r : sides[s]) {
-          const double t = (r - p).dot(dir) / dir.squaredNorm();
-          if (t > 1e-12 && t < 1 - 1e-12) poly.push_back(r);
-        }
-      }
-    }
-    fan(poly, back_z, true);
-  }
-
+  TriangleMesh raw;
+  // The grasping face (z = face(), seen from below), then the back (z = back()) in its coarser cells.
+  for (const auto& cell : face_cells) fan(raw, cell, face_z, false);
+  for (const auto& cell : back_cells) fan(raw, with_side_points(d, cell, sides), back_z, true);
   // Side walls between face and back, outward.
-  for (int s = 0; s < 4; ++s)
-    for (std::size_t i = 0; i + 1 < sides[s].size(); ++i) {
-      const Eigen::Vector2d a = sides[s][i], b = sides[s][i + 1];
-      const int ab = vertex(a, face_z(a)), bb = vertex(b, face_z(b)), bt = vertex(b, back_z(b)),
-                at = vertex(a, back_z(a));
+  for (const auto& side : sides)
+    for (std::size_t i = 0; i + 1 < side.size(); ++i) {
+      const Eigen::Vector2d a = side[i], b = side[i + 1];
+      const int ab = add_vertex(raw, a, face_z(a)), bb = add_vertex(raw, b, face_z(b)),
+                bt = add_vertex(raw, b, back_z(b)), at = add_vertex(raw, a, back_z(a));
       raw.faces.push_back({ab, bb, bt});
       raw.faces.push_back({ab, bt, at});
     }

@@ -58,29 +58,27 @@ double SignedDistanceField::fitted_cell(const Eigen::Vector3d& box_sizes, double
   return cell;
 }
 
-SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double cell, double band) {
-  GLAB_ASSERT(cell > 0 && band >= cell && !mesh.faces.empty());
-  const Eigen::AlignedBox3d box = mesh.bounding_box();
-  // Callers fit the spacing to the part (fitted_cell); past this, building would take unbounded memory.
-  GLAB_ASSERT(grid_nodes(box.sizes(), cell, band) <= kMaxNodes);
-  SignedDistanceField f;
-  f.cell_ = cell;
-  f.band_ = band;
-  const double margin = band + cell;
-  f.origin_ = box.min() - Eigen::Vector3d::Constant(margin);
-  const Eigen::Vector3d dims = grid_dims(box.sizes(), cell, band);
-  for (int a = 0; a < 3; ++a) f.dims_[a] = static_cast<int>(dims[a]);
-  const std::size_t n = static_cast<std::size_t>(f.dims_.x()) * f.dims_.y() * f.dims_.z();
-  std::vector<double> dist(n, band);
-  auto node = [&](int i, int j, int k) -> Eigen::Vector3d {  // a value, not an Eigen expression of a temporary
-    return f.origin_ + cell * Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
-  };
-  auto idx = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * f.dims_.y() + j) * f.dims_.x() + i; };
+namespace {
 
-  // Unsigned distance within the band, triangle by triangle over the nodes near it. A node is no nearer to a
-  // triangle than to its plane or to its bounding sphere, so along each grid row only the nodes inside both the
-  // plane's slab and the sphere, grown by the band, are visited, and a node whose plane distance is not below its
-  // current value is passed over (the exact distance is several times dearer than the plane's).
+// The grid's nodes: node (i, j, k) at origin + cell (i, j, k), stored with x fastest.
+struct Grid {
+  Eigen::Vector3d origin;
+  double cell = 0;
+  Eigen::Vector3i dims;
+  Eigen::Vector3d node(int i, int j, int k) const {  // a value, not an Eigen expression of a temporary
+    return origin + cell * Eigen::Vector3d(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
+  }
+  std::size_t index(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims.y()) + static_cast<std::size_t>(j)) *
+               static_cast<std::size_t>(dims.x()) + static_cast<std::size_t>(i);
+  }
+};
+
+// Unsigned distance within the band, triangle by triangle over the nodes near it; `dist` starts at +band. A node is
+// no nearer to a triangle than to its plane or to its bounding sphere, so along each grid row only the nodes inside
+// both the plane's slab and the sphere, grown by the band, are visited, and a node whose plane distance is not below
+// its current value is passed over (the exact distance is several times dearer than the plane's).
+void band_distances(const TriangleMesh& mesh, const Grid& g, double band, std::vector<double>& dist) {
   for (const auto& t : mesh.faces) {
     const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     const Eigen::Vector3d normal = (b - a).cross(c - a);
@@ -93,13 +91,13 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
     hi = hi.cwiseMax(c).array() + band;
     Eigen::Vector3i l, h;
     for (int d = 0; d < 3; ++d) {
-      l[d] = std::max(0, static_cast<int>(std::floor((lo[d] - f.origin_[d]) / cell)));
-      h[d] = std::min(f.dims_[d] - 1, static_cast<int>(std::ceil((hi[d] - f.origin_[d]) / cell)));
+      l[d] = std::max(0, static_cast<int>(std::floor((lo[d] - g.origin[d]) / g.cell)));
+      h[d] = std::min(g.dims[d] - 1, static_cast<int>(std::ceil((hi[d] - g.origin[d]) / g.cell)));
     }
     for (int k = l.z(); k <= h.z(); ++k)
       for (int j = l.y(); j <= h.y(); ++j) {
         // The row x = origin.x + cell i: the sphere's chord, then the slab |n . (p - a)| < band.
-        const Eigen::Vector3d row = node(0, j, k);
+        const Eigen::Vector3d row = g.node(0, j, k);
         const double dy = row.y() - centre.y(), dz = row.z() - centre.z();
         const double chord2 = reach * reach - dy * dy - dz * dz;
         if (chord2 <= 0) continue;
@@ -113,81 +111,108 @@ SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double 
         } else if (std::abs(s0) >= band) {
           continue;
         }
-        const int i_lo = std::max(l.x(), static_cast<int>(std::floor((x_lo - f.origin_.x()) / cell)));
-        const int i_hi = std::min(h.x(), static_cast<int>(std::ceil((x_hi - f.origin_.x()) / cell)));
+        const int i_lo = std::max(l.x(), static_cast<int>(std::floor((x_lo - g.origin.x()) / g.cell)));
+        const int i_hi = std::min(h.x(), static_cast<int>(std::ceil((x_hi - g.origin.x()) / g.cell)));
         for (int i = i_lo; i <= i_hi; ++i) {
-          double& d = dist[idx(i, j, k)];
-          const Eigen::Vector3d p = node(i, j, k);
+          double& d = dist[g.index(i, j, k)];
+          const Eigen::Vector3d p = g.node(i, j, k);
           if (std::abs(unit_normal.dot(p - a)) >= d) continue;
           d = std::min(d, point_triangle_distance(p, a, b, c));
         }
       }
   }
+}
 
-  // Sign by ray parity along each grid row in +x: inside between odd and even crossings. Rows are offset from the
-  // grid lines by a few percent of a cell (well above Embree's float resolution) so they never run in a face's plane
-  // (grid rows often fall exactly in a part's flat faces); a row with an odd count of crossings grazed an edge and is
-  // cast again at another offset.
+// Sign by ray parity along each grid row in +x: inside between odd and even crossings. Rows are offset from the
+// grid lines by a few percent of a cell (well above Embree's float resolution) so they never run in a face's plane
+// (grid rows often fall exactly in a part's flat faces); a row with an odd count of crossings grazed an edge and is
+// cast again at another offset.
+void sign_inside(const TriangleMesh& mesh, const Grid& g, std::vector<double>& dist) {
   const RayCaster rays(mesh);
   const double offsets[4][2] = {{0.0123, 0.0177}, {-0.0211, 0.0093}, {0.0071, -0.0249}, {-0.0157, -0.0131}};
-  for (int k = 0; k < f.dims_.z(); ++k)
-    for (int j = 0; j < f.dims_.y(); ++j) {
-      std::vector<double> crossings;
+  std::vector<double> crossings;
+  for (int k = 0; k < g.dims.z(); ++k)
+    for (int j = 0; j < g.dims.y(); ++j) {
       for (const auto& off : offsets) {
-        const Eigen::Vector3d start = node(0, j, k) + Eigen::Vector3d(-cell, off[0] * cell, off[1] * cell);
+        const Eigen::Vector3d start = g.node(0, j, k) + Eigen::Vector3d(-g.cell, off[0] * g.cell, off[1] * g.cell);
         crossings.clear();
         double t = 0;
         while (auto hit = rays.first_hit(start, Eigen::Vector3d::UnitX(), t)) {
           crossings.push_back(hit->distance);
-          t = hit->distance + 2e-3 * cell;  // past the hit by more than Embree's float resolution
+          t = hit->distance + 2e-3 * g.cell;  // past the hit by more than Embree's float resolution
           if (crossings.size() > 100000) break;
         }
         if (crossings.size() % 2 == 0) break;
       }
       std::size_t next = 0;
       bool inside = false;
-      for (int i = 0; i < f.dims_.x(); ++i) {
-        const double x = cell * (i + 1);  // distance of node i from the row's start
+      for (int i = 0; i < g.dims.x(); ++i) {
+        const double x = g.cell * (i + 1);  // distance of node i from the row's start
         while (next < crossings.size() && crossings[next] < x) {
           inside = !inside;
           ++next;
         }
-        if (inside) dist[idx(i, j, k)] = -dist[idx(i, j, k)];
+        if (inside) dist[g.index(i, j, k)] = -dist[g.index(i, j, k)];
       }
     }
+}
+
+}  // namespace
+
+SignedDistanceField SignedDistanceField::build(const TriangleMesh& mesh, double cell, double band) {
+  GLAB_ASSERT(cell > 0 && band >= cell && !mesh.faces.empty());
+  const Eigen::AlignedBox3d box = mesh.bounding_box();
+  // Callers fit the spacing to the part (fitted_cell); past this, building would take unbounded memory.
+  GLAB_ASSERT(grid_nodes(box.sizes(), cell, band) <= kMaxNodes);
+  SignedDistanceField f;
+  f.cell_ = cell;
+  f.band_ = band;
+  const double margin = band + cell;
+  f.origin_ = box.min() - Eigen::Vector3d::Constant(margin);
+  const Eigen::Vector3d dims = grid_dims(box.sizes(), cell, band);
+  for (int a = 0; a < 3; ++a) f.dims_[a] = static_cast<int>(dims[a]);
+  const Grid g{f.origin_, cell, f.dims_};
+  std::vector<double> dist(static_cast<std::size_t>(f.dims_.x()) * f.dims_.y() * f.dims_.z(), band);
+  band_distances(mesh, g, band, dist);
+  sign_inside(mesh, g, dist);
   f.scale_ = band / kBandUnits;
   f.inverse_cell_ = 1 / cell;
   for (int a = 0; a < 3; ++a) f.last_cell_[a] = f.dims_[a] - 1;
-  for (int a = 0; a < 3; ++a) f.bricks_[a] = (f.dims_[a] - 1 + kBrick - 1) / kBrick;
-  f.brick_index_.assign(static_cast<std::size_t>(f.bricks_.x()) * f.bricks_.y() * f.bricks_.z(), kAllOutside);
+  f.store_bricks(dist);
+  return f;
+}
+
+void SignedDistanceField::store_bricks(const std::vector<double>& dist) {
+  const Grid g{origin_, cell_, dims_};
+  for (int a = 0; a < 3; ++a) bricks_[a] = (dims_[a] - 1 + kBrick - 1) / kBrick;
+  brick_index_.assign(static_cast<std::size_t>(bricks_.x()) * bricks_.y() * bricks_.z(), kAllOutside);
   std::array<std::int16_t, kBrickStride> block;
-  for (int bk = 0; bk < f.bricks_.z(); ++bk)
-    for (int bj = 0; bj < f.bricks_.y(); ++bj)
-      for (int bi = 0; bi < f.bricks_.x(); ++bi) {
+  const std::size_t used = kBrickNodes * kBrickNodes * kBrickNodes;
+  for (int bk = 0; bk < bricks_.z(); ++bk)
+    for (int bj = 0; bj < bricks_.y(); ++bj)
+      for (int bi = 0; bi < bricks_.x(); ++bi) {
         block.fill(kBandUnits);  // nodes past the grid's end are never read; +band keeps the brick constant if it is
         for (int lk = 0; lk < kBrickNodes; ++lk)
           for (int lj = 0; lj < kBrickNodes; ++lj)
             for (int li = 0; li < kBrickNodes; ++li) {
               const int i = bi * kBrick + li, j = bj * kBrick + lj, k = bk * kBrick + lk;
-              if (i >= f.dims_.x() || j >= f.dims_.y() || k >= f.dims_.z()) continue;
+              if (i >= dims_.x() || j >= dims_.y() || k >= dims_.z()) continue;
               block[static_cast<std::size_t>((lk * kBrickNodes + lj) * kBrickNodes + li)] =
-                  static_cast<std::int16_t>(std::lround(std::clamp(dist[idx(i, j, k)], -band, band) / f.scale_));
+                  static_cast<std::int16_t>(std::lround(std::clamp(dist[g.index(i, j, k)], -band_, band_) / scale_));
             }
-        const std::size_t used = kBrickNodes * kBrickNodes * kBrickNodes;
         const bool all_out = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == kBandUnits; });
         const bool all_in = std::all_of(block.begin(), block.begin() + used, [](std::int16_t v) { return v == -kBandUnits; });
-        std::int32_t& index = f.brick_index_[(static_cast<std::size_t>(bk) * f.bricks_.y() + bj) * f.bricks_.x() + bi];
+        std::int32_t& index = brick_index_[(static_cast<std::size_t>(bk) * bricks_.y() + bj) * bricks_.x() + bi];
         if (all_out) {
           index = kAllOutside;
         } else if (all_in) {
           index = kAllInside;
         } else {
-          index = static_cast<std::int32_t>(f.values_.size() / kBrickStride);
-          f.values_.insert(f.values_.end(), block.begin(), block.end());
+          index = static_cast<std::int32_t>(values_.size() / kBrickStride);
+          values_.insert(values_.end(), block.begin(), block.end());
         }
       }
-  f.values_.shrink_to_fit();
-  return f;
+  values_.shrink_to_fit();
 }
 
 namespace {

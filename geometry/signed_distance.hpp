@@ -50,6 +50,9 @@ class SignedDistanceField {
   static constexpr int brick_cells() { return kBrick; }  // cells per brick edge
 
  private:
+  // Packs the grid's node distances (x fastest, clamped to the band) into bricks; origin_, dims_, band_ and scale_
+  // set.
+  void store_bricks(const std::vector<double>& dist);
   // Node values in units of band/32767 (0.12 um for a 4 mm band): half the memory of floats, so fewer cache misses
   // in contact lookups, at a resolution far below any contact depth.
   // Stored in bricks of kBrick^3 cells, each holding its (kBrick+1)^3 nodes (the shared faces repeated), so the eight

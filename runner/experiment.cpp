@@ -198,6 +198,194 @@ void parse_family(const StrictMap& s, StudyDef& st) {
   }
 }
 
+ObjectDef parse_object(const YAML::detail::iterator_value& item, const std::filesystem::path& source_path) {
+  const std::string source = source_path.string();
+  ObjectDef o;
+  o.name = key_name(item.first, source);
+  const StrictMap d(item.second, source, "object '" + o.name + "'", {"object", "unit"});
+  if (!d.has("object")) throw InputError(yaml_at(source, item.first) + ": object '" + o.name + "' needs 'object'");
+  o.object = d.text("object", "");
+  if (looks_like_path(o.object)) o.object = resolve_path(source_path, o.object);
+  o.unit = d.text("unit", "m");
+  if (looks_like_path(o.object) && !file_exists(o.object))
+    throw InputError(d.at("object") + ": object '" + o.name + "': no such file " + o.object);
+  return o;
+}
+
+TaskDef parse_task(const YAML::detail::iterator_value& item, const std::filesystem::path& source_path) {
+  const std::string source = source_path.string();
+  TaskDef t;
+  t.name = key_name(item.first, source);
+  const StrictMap d(item.second, source, "task '" + t.name + "'", {"task", "scene", "grasp"});
+  t.task = d.text("task", "all");
+  if (looks_like_path(t.task)) t.task = resolve_path(source_path, t.task);
+  t.scene = d.text("scene", "auto");
+  if (looks_like_path(t.scene)) t.scene = resolve_path(source_path, t.scene);
+  t.grasp = d.numbers("grasp", 6);
+  for (const std::string* f : {&t.task, &t.scene})
+    if (looks_like_path(*f) && !file_exists(*f))
+      throw InputError(d.at(f == &t.task ? "task" : "scene") + ": task '" + t.name + "': no such file " + *f);
+  if (looks_like_path(t.task)) load_task(t.task);  // a bad task file is an input error now, not a failed cell later
+  return t;
+}
+
+DesignDef parse_design(const YAML::detail::iterator_value& item, const std::filesystem::path& source_path) {
+  const std::string source = source_path.string();
+  DesignDef x;
+  x.name = key_name(item.first, source);
+  const YAML::Node body = item.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : item.second;
+  const StrictMap d(body, source, "design '" + x.name + "'", {"file", "set", "molded", "mould_opening"});
+  if (d.has("file")) x.file = resolve_path(source_path, d.text("file", ""));
+  if (d.has("set")) {
+    const YAML::Node set = d.get("set");
+    if (!set.IsMap()) throw InputError(d.at("set") + ": key 'set': rule: a map of parameter: value");
+    for (const auto& kv : set) {
+      const std::string name = kv.first.as<std::string>();
+      if (!find_finger_parameter(name))
+        throw InputError(yaml_at(source, kv.first) + ": design '" + x.name + "': unknown parameter '" + name + "'");
+      if (!kv.second.IsScalar())
+        throw InputError(yaml_at(source, kv.second) + ": design '" + x.name + "': '" + name + "' must be a number");
+      x.overrides.push_back(name + "=" + kv.second.Scalar());
+    }
+  }
+  x.molded = d.boolean("molded", false);
+  x.mould_opening = d.number("mould_opening", x.mould_opening, 0, 1, "0 <= mould_opening <= 1 m");
+  // Validate now, so a bad design is an error of this file before anything runs.
+  try {
+    validate(design_with_overrides(x.file, x.overrides));
+  } catch (const InputError& err) {
+    throw InputError(yaml_at(source, item.first) + ": design '" + x.name + "': " + err.what());
+  }
+  return x;
+}
+
+void parse_sweep(const StrictMap& s, const YAML::Node& node, StudyDef& st) {
+  if (!s.has("offsets") || !s.get("offsets").IsMap() || s.get("offsets").size() == 0 || s.get("offsets").size() > 2)
+    throw InputError((s.has("offsets") ? s.at("offsets") : yaml_at(s.source(), node)) +
+                     ": a sweep needs 'offsets': one or two of x, y, z (m), roll, yaw (deg) -> [from, to, step]");
+  const StrictMap o(s.get("offsets"), s.source(), "offsets", {"x", "y", "z", "roll", "yaw"});
+  for (const auto& kv : s.get("offsets")) {
+    OffsetAxis a;
+    a.axis = kv.first.as<std::string>();
+    const std::vector<double> v = o.numbers(a.axis, 3);
+    a.from = v[0];
+    a.to = v[1];
+    a.step = v[2];
+    if (!(a.step > 0) || a.to < a.from || (a.to - a.from) / a.step > 100000)
+      throw InputError(o.at(a.axis) + ": offset '" + a.axis +
+                       "': rule: [from, to, step] with from <= to, step > 0, at most 100,000 steps");
+    st.offsets.push_back(a);
+  }
+  if (s.has("expect")) {
+    const std::vector<double> v = s.numbers("expect", 2);
+    if (st.offsets.size() != 1 || !(v[0] <= v[1]))
+      throw InputError(s.at("expect") + ": key 'expect': rule: [from, to] with from <= to, in the offset's units "
+                       "(m, or deg for roll and yaw), on a sweep of one axis");
+    st.expect = {v[0], v[1]};
+  }
+}
+
+// The optimiser's keys; each default is StudyDef's.
+void parse_optimize(const StrictMap& s, StudyDef& st) {
+  st.params = s.texts("params");
+  if (s.has("params") && st.params.empty())
+    throw InputError(s.at("params") + ": key 'params': an empty list; rule: at least one finger parameter (or "
+                     "leave the key out for cut_depth, cut_angle, cut_tilt)");
+  if (st.params.empty()) st.params = {"cut_depth", "cut_angle", "cut_tilt"};
+  for (const auto& p : st.params)
+    if (!find_finger_parameter(p)) throw InputError(s.at("params") + ": key 'params': unknown parameter '" + p + "'");
+  if (s.has("bounds")) {
+    const YAML::Node b = s.get("bounds");
+    if (!b.IsMap()) throw InputError(s.at("bounds") + ": key 'bounds': rule: a map of parameter: [low, high]");
+    std::set<std::string> allowed(st.params.begin(), st.params.end());
+    const StrictMap bm(b, s.source(), "bounds (of the optimised params)", allowed);
+    for (const auto& kv : b) {
+      const std::string p = kv.first.as<std::string>();
+      const std::vector<double> v = bm.numbers(p, 2);
+      if (!(v[0] < v[1])) throw InputError(bm.at(p) + ": bounds of '" + p + "': rule: [low, high] with low < high");
+      st.bounds.push_back({p, {v[0], v[1]}});
+    }
+  }
+  st.seed_designs = static_cast<int>(s.integer("seed_designs", st.seed_designs, 0, 100000));
+  st.starts = static_cast<int>(s.integer("starts", st.starts, 1, 1000));
+  st.max_evaluations = static_cast<int>(s.integer("max_evaluations", st.max_evaluations, 1, 100000));
+  st.xtol = s.number("xtol", st.xtol, 1e-12, 1, "0 < xtol <= 1 (normalised)");
+  st.method = s.text("method", st.method);
+  try {
+    if (parse_method(st.method, "key 'method'") == OptimizerMethod::bobyqa && st.params.size() < 2)
+      throw InputError("key 'method': bobyqa needs at least 2 params (given " + std::to_string(st.params.size()) + ")");
+  } catch (const InputError& err) {
+    throw InputError(s.at("method") + ": " + err.what());
+  }
+  st.seed_grasps = static_cast<std::size_t>(s.integer("seed_grasps", static_cast<long long>(st.seed_grasps), 0, 1000000));
+  st.stages = static_cast<int>(s.integer("stages", st.stages, 1, 8));
+  if (st.stages > st.max_evaluations)
+    throw InputError(s.at("stages") + ": key 'stages': " + std::to_string(st.stages) + "; rule: at most "
+                     "max_evaluations (" + std::to_string(st.max_evaluations) + "), each stage takes one or more");
+  parse_family(s, st);
+}
+
+// A study; `names` counts the names so far, a repeated one gets "-2", "-3", ...
+StudyDef parse_study(const YAML::Node& node, const Experiment& e, std::map<std::string, int>& names) {
+  const std::string source = e.source.string();
+  const StrictMap s(node, source, "a study",
+                    {"kind", "name", "objects", "tasks", "designs", "grasps", "seed", "weights", "param", "from",
+                     "to", "steps", "param2", "from2", "to2", "steps2", "offsets", "params", "bounds",
+                     "seed_designs", "starts", "max_evaluations", "xtol", "method", "seed_grasps", "stages", "combine",
+                     "cell_weights", "floors", "expect"});
+  StudyDef st;
+  const std::string kind = s.text("kind", "");
+  const std::optional<StudyKind> parsed = study_kind_from_name(kind);
+  if (!parsed)
+    throw InputError((s.has("kind") ? s.at("kind") : yaml_at(source, node)) + ": study kind '" + kind +
+                     "'; rule: one of evaluate, slice, slice2d, sweep, optimize");
+  st.kind = *parsed;
+  st.name = s.has("name") ? key_name(s.get("name"), source) : kind;
+  if (const int n = names[st.name]++; n > 0) {
+    st.name.push_back('-');
+    st.name.append(std::to_string(n + 1));
+  }
+  check_names(s, "objects", e.objects, st.objects);
+  check_names(s, "tasks", e.tasks, st.tasks);
+  check_names(s, "designs", e.designs, st.designs);
+  st.grasps = static_cast<std::size_t>(s.integer("grasps", static_cast<long long>(e.grasps), 1, 1000000));
+  st.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long long>(e.seed), 0, 1LL << 62));
+  st.weights = s.text("weights", e.weights);
+  try {
+    parse_weights(st.weights);
+  } catch (const InputError& err) {
+    throw InputError(s.at("weights") + ": key 'weights': " + err.what());
+  }
+  const std::set<std::string> slice_keys = {"param", "from", "to", "steps"},
+                              slice2_keys = {"param2", "from2", "to2", "steps2"}, sweep_keys = {"offsets", "expect"},
+                              opt_keys = {"params", "bounds", "seed_designs", "starts", "max_evaluations", "xtol",
+                                          "method", "seed_grasps", "stages", "combine", "cell_weights", "floors"};
+  auto forbid = [&](const std::set<std::string>& keys) {
+    for (const auto& k : keys)
+      if (s.has(k)) throw InputError(s.at(k) + ": key '" + k + "' does not apply to a " + kind + " study");
+  };
+  if (!is_slice(st.kind)) forbid(slice_keys);
+  if (st.kind != StudyKind::slice2d) forbid(slice2_keys);
+  if (st.kind != StudyKind::sweep) forbid(sweep_keys);
+  if (st.kind != StudyKind::optimize) forbid(opt_keys);
+  if (is_slice(st.kind)) st.first = parse_axis(s, "");
+  if (st.kind == StudyKind::slice2d) {
+    st.second = parse_axis(s, "2");
+    if (st.second.param == st.first.param)
+      throw InputError(s.at("param2") + ": key 'param2': '" + st.second.param + "' is already 'param'");
+  }
+  if (st.kind == StudyKind::sweep) parse_sweep(s, node, st);
+  if (st.kind == StudyKind::optimize) parse_optimize(s, st);
+  if (varies_design(st.kind))
+    for (const std::string& d : st.designs)
+      for (const DesignDef& x : e.designs)
+        if (x.name == d && x.molded)
+          throw InputError(s.at("kind") + ": a " + kind + " study varies the design, but design '" + d +
+                           "' is molded (its geometry is the object's imprint); rule: list only plain designs "
+                           "in 'designs'");
+  return st;
+}
+
 }  // namespace
 
 Experiment load_experiment(const std::filesystem::path& file) {
@@ -215,9 +403,9 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
   e.text = text;
   if (!m.has("name")) throw InputError(source + ": the experiment needs a 'name'");
   e.name = key_name(m.get("name"), source);
-  e.seed = static_cast<std::uint64_t>(m.integer("seed", 1, 0, 1LL << 62));
-  e.grasps = static_cast<std::size_t>(m.integer("grasps", 100, 1, 1000000));
-  e.threads = static_cast<int>(m.integer("threads", 0, 0, 256));
+  e.seed = static_cast<std::uint64_t>(m.integer("seed", static_cast<long long>(e.seed), 0, 1LL << 62));
+  e.grasps = static_cast<std::size_t>(m.integer("grasps", static_cast<long long>(e.grasps), 1, 1000000));
+  e.threads = static_cast<int>(m.integer("threads", e.threads, 0, 256));
   e.weights = m.text("weights", e.weights);
   try {
     parse_weights(e.weights);
@@ -233,189 +421,14 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
                        "': a map of at least one name");
     return m.get(key);
   };
-  for (const auto& item : section("objects")) {
-    ObjectDef o;
-    o.name = key_name(item.first, source);
-    const StrictMap d(item.second, source, "object '" + o.name + "'", {"object", "unit"});
-    if (!d.has("object")) throw InputError(yaml_at(source, item.first) + ": object '" + o.name + "' needs 'object'");
-    o.object = d.text("object", "");
-    if (looks_like_path(o.object)) o.object = resolve_path(source_path, o.object);
-    o.unit = d.text("unit", "m");
-    if (looks_like_path(o.object) && !file_exists(o.object))
-      throw InputError(d.at("object") + ": object '" + o.name + "': no such file " + o.object);
-    e.objects.push_back(o);
-  }
-  for (const auto& item : section("tasks")) {
-    TaskDef t;
-    t.name = key_name(item.first, source);
-    const StrictMap d(item.second, source, "task '" + t.name + "'", {"task", "scene", "grasp"});
-    t.task = d.text("task", "all");
-    if (looks_like_path(t.task)) t.task = resolve_path(source_path, t.task);
-    t.scene = d.text("scene", "auto");
-    if (looks_like_path(t.scene)) t.scene = resolve_path(source_path, t.scene);
-    t.grasp = d.numbers("grasp", 6);
-    for (const std::string* f : {&t.task, &t.scene})
-      if (looks_like_path(*f) && !file_exists(*f))
-        throw InputError(d.at(f == &t.task ? "task" : "scene") + ": task '" + t.name + "': no such file " + *f);
-    if (looks_like_path(t.task)) load_task(t.task);  // a bad task file is an input error now, not a failed cell later
-    e.tasks.push_back(t);
-  }
-  for (const auto& item : section("designs")) {
-    DesignDef x;
-    x.name = key_name(item.first, source);
-    const YAML::Node body = item.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : item.second;
-    const StrictMap d(body, source, "design '" + x.name + "'", {"file", "set", "molded", "mould_opening"});
-    if (d.has("file")) x.file = resolve_path(source_path, d.text("file", ""));
-    if (d.has("set")) {
-      const YAML::Node set = d.get("set");
-      if (!set.IsMap()) throw InputError(d.at("set") + ": key 'set': rule: a map of parameter: value");
-      for (const auto& kv : set) {
-        const std::string name = kv.first.as<std::string>();
-        if (!find_finger_parameter(name))
-          throw InputError(yaml_at(source, kv.first) + ": design '" + x.name + "': unknown parameter '" + name + "'");
-        if (!kv.second.IsScalar())
-          throw InputError(yaml_at(source, kv.second) + ": design '" + x.name + "': '" + name + "' must be a number");
-        x.overrides.push_back(name + "=" + kv.second.Scalar());
-      }
-    }
-    x.molded = d.boolean("molded", false);
-    x.mould_opening = d.number("mould_opening", x.mould_opening, 0, 1, "0 <= mould_opening <= 1 m");
-    // Validate now, so a bad design is an error of this file before anything runs.
-    try {
-      validate(design_with_overrides(x.file, x.overrides));
-    } catch (const InputError& err) {
-      throw InputError(yaml_at(source, item.first) + ": design '" + x.name + "': " + err.what());
-    }
-    e.designs.push_back(x);
-  }
-
+  for (const auto& item : section("objects")) e.objects.push_back(parse_object(item, source_path));
+  for (const auto& item : section("tasks")) e.tasks.push_back(parse_task(item, source_path));
+  for (const auto& item : section("designs")) e.designs.push_back(parse_design(item, source_path));
   if (!m.has("studies") || !m.get("studies").IsSequence() || m.get("studies").size() == 0)
     throw InputError((m.has("studies") ? m.at("studies") : source) +
                      ": the experiment needs 'studies': a list of at least one study");
   std::map<std::string, int> names;
-  for (const auto& node : m.get("studies")) {
-    const StrictMap s(node, source, "a study",
-                      {"kind", "name", "objects", "tasks", "designs", "grasps", "seed", "weights", "param", "from",
-                       "to", "steps", "param2", "from2", "to2", "steps2", "offsets", "params", "bounds",
-                       "seed_designs", "starts", "max_evaluations", "xtol", "method", "seed_grasps", "stages", "combine",
-                       "cell_weights", "floors", "expect"});
-    StudyDef st;
-    const std::string kind = s.text("kind", "");
-    const std::optional<StudyKind> parsed = study_kind_from_name(kind);
-    if (!parsed)
-      throw InputError((s.has("kind") ? s.at("kind") : yaml_at(source, node)) + ": study kind '" + kind +
-                       "'; rule: one of evaluate, slice, slice2d, sweep, optimize");
-    st.kind = *parsed;
-    st.name = s.has("name") ? key_name(s.get("name"), source) : kind;
-    if (const int n = names[st.name]++; n > 0) {
-      st.name.push_back('-');
-      st.name.append(std::to_string(n + 1));
-    }
-    check_names(s, "objects", e.objects, st.objects);
-    check_names(s, "tasks", e.tasks, st.tasks);
-    check_names(s, "designs", e.designs, st.designs);
-    st.grasps = static_cast<std::size_t>(s.integer("grasps", static_cast<long long>(e.grasps), 1, 1000000));
-    st.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long long>(e.seed), 0, 1LL << 62));
-    st.weights = s.text("weights", e.weights);
-    try {
-      parse_weights(st.weights);
-    } catch (const InputError& err) {
-      throw InputError(s.at("weights") + ": key 'weights': " + err.what());
-    }
-    const std::set<std::string> slice_keys = {"param", "from", "to", "steps"},
-                                slice2_keys = {"param2", "from2", "to2", "steps2"},
-                                sweep_keys = {"offsets", "expect"},
-                                opt_keys = {"params", "bounds", "seed_designs", "starts", "max_evaluations", "xtol",
-                                            "method", "seed_grasps", "stages", "combine", "cell_weights", "floors"};
-    auto forbid = [&](const std::set<std::string>& keys) {
-      for (const auto& k : keys)
-        if (s.has(k)) throw InputError(s.at(k) + ": key '" + k + "' does not apply to a " + kind + " study");
-    };
-    if (!is_slice(st.kind)) forbid(slice_keys);
-    if (st.kind != StudyKind::slice2d) forbid(slice2_keys);
-    if (st.kind != StudyKind::sweep) forbid(sweep_keys);
-    if (st.kind != StudyKind::optimize) forbid(opt_keys);
-    if (is_slice(st.kind)) st.first = parse_axis(s, "");
-    if (st.kind == StudyKind::slice2d) {
-      st.second = parse_axis(s, "2");
-      if (st.second.param == st.first.param)
-        throw InputError(s.at("param2") + ": key 'param2': '" + st.second.param + "' is already 'param'");
-    }
-    if (st.kind == StudyKind::sweep) {
-      if (!s.has("offsets") || !s.get("offsets").IsMap() || s.get("offsets").size() == 0 ||
-          s.get("offsets").size() > 2)
-        throw InputError((s.has("offsets") ? s.at("offsets") : yaml_at(source, node)) +
-                         ": a sweep needs 'offsets': one or two of x, y, z (m), roll, yaw (deg) -> [from, to, step]");
-      const StrictMap o(s.get("offsets"), source, "offsets", {"x", "y", "z", "roll", "yaw"});
-      for (const auto& kv : s.get("offsets")) {
-        OffsetAxis a;
-        a.axis = kv.first.as<std::string>();
-        const std::vector<double> v = o.numbers(a.axis, 3);
-        a.from = v[0];
-        a.to = v[1];
-        a.step = v[2];
-        if (!(a.step > 0) || a.to < a.from || (a.to - a.from) / a.step > 100000)
-          throw InputError(o.at(a.axis) + ": offset '" + a.axis +
-                           "': rule: [from, to, step] with from <= to, step > 0, at most 100,000 steps");
-        st.offsets.push_back(a);
-      }
-      if (s.has("expect")) {
-        const std::vector<double> v = s.numbers("expect", 2);
-        if (st.offsets.size() != 1 || !(v[0] <= v[1]))
-          throw InputError(s.at("expect") + ": key 'expect': rule: [from, to] with from <= to, in the offset's units "
-                           "(m, or deg for roll and yaw), on a sweep of one axis");
-        st.expect = {v[0], v[1]};
-      }
-    }
-    if (st.kind == StudyKind::optimize) {
-      st.params = s.texts("params");
-      if (s.has("params") && st.params.empty())
-        throw InputError(s.at("params") + ": key 'params': an empty list; rule: at least one finger parameter (or "
-                         "leave the key out for cut_depth, cut_angle, cut_tilt)");
-      if (st.params.empty()) st.params = {"cut_depth", "cut_angle", "cut_tilt"};
-      for (const auto& p : st.params)
-        if (!find_finger_parameter(p))
-          throw InputError(s.at("params") + ": key 'params': unknown parameter '" + p + "'");
-      if (s.has("bounds")) {
-        const YAML::Node b = s.get("bounds");
-        if (!b.IsMap()) throw InputError(s.at("bounds") + ": key 'bounds': rule: a map of parameter: [low, high]");
-        std::set<std::string> allowed(st.params.begin(), st.params.end());
-        const StrictMap bm(b, source, "bounds (of the optimised params)", allowed);
-        for (const auto& kv : b) {
-          const std::string p = kv.first.as<std::string>();
-          const std::vector<double> v = bm.numbers(p, 2);
-          if (!(v[0] < v[1])) throw InputError(bm.at(p) + ": bounds of '" + p + "': rule: [low, high] with low < high");
-          st.bounds.push_back({p, {v[0], v[1]}});
-        }
-      }
-      st.seed_designs = static_cast<int>(s.integer("seed_designs", 10, 0, 100000));
-      st.starts = static_cast<int>(s.integer("starts", 1, 1, 1000));
-      st.max_evaluations = static_cast<int>(s.integer("max_evaluations", 40, 1, 100000));
-      st.xtol = s.number("xtol", 1e-3, 1e-12, 1, "0 < xtol <= 1 (normalised)");
-      st.method = s.text("method", "nelder-mead");
-      try {
-        if (parse_method(st.method, "key 'method'") == OptimizerMethod::bobyqa && st.params.size() < 2)
-          throw InputError("key 'method': bobyqa needs at least 2 params (given " + std::to_string(st.params.size()) +
-                           ")");
-      } catch (const InputError& err) {
-        throw InputError(s.at("method") + ": " + err.what());
-      }
-      st.seed_grasps = static_cast<std::size_t>(s.integer("seed_grasps", 0, 0, 1000000));
-      st.stages = static_cast<int>(s.integer("stages", 1, 1, 8));
-      if (st.stages > st.max_evaluations)
-        throw InputError(s.at("stages") + ": key 'stages': " + std::to_string(st.stages) + "; rule: at most "
-                         "max_evaluations (" + std::to_string(st.max_evaluations) + "), each stage takes one or more");
-      parse_family(s, st);
-    }
-    if (varies_design(st.kind))
-      for (const std::string& d : st.designs)
-        for (const DesignDef& x : e.designs)
-          if (x.name == d && x.molded)
-            throw InputError(s.at("kind") + ": a " + kind + " study varies the design, but design '" + d +
-                             "' is molded (its geometry is the object's imprint); rule: list only plain designs "
-                             "in 'designs'");
-    e.studies.push_back(st);
-  }
+  for (const auto& node : m.get("studies")) e.studies.push_back(parse_study(node, e, names));
   return e;
 }
 
