@@ -16,12 +16,12 @@
 
 namespace glab {
 
-// Design-context limits. Defaults are the paper's (Section 5.1.1): Vmax = 100 cm^3, sigma_limit = 100 kPa. The
-// original implementation's tasks used 10 MPa and later 25 MPa for printed plastic: with 100 kPa most real fingers
-// score zeta = 0, so experiments set their own.
+// Design-context limits. Vmax is the paper's 100 cm^3 (Section 5.1.1). sigma_limit is the 25 MPa of printed plastic
+// that the original implementation's tasks and the paper's experiments use: at the paper's stated 100 kPa every
+// real finger (the standard one carries 1.2 MPa at 25 N) scores zeta = 0.
 struct FeasibilityLimits {
-  double max_volume = 100e-6;   // m^3 (one finger)
-  double stress_limit = 100e3;  // Pa
+  double max_volume = 100e-6;  // m^3 (one finger)
+  double stress_limit = 25e6;  // Pa
 };
 
 struct Section {

@@ -33,6 +33,7 @@
 // designs as written) is the cells' ordinal, which shards and reports use.
 #pragma once
 
+#include "geometry/feasibility.hpp"
 #include "report/study_kind.hpp"
 #include "runner/optimizer.hpp"
 
@@ -110,8 +111,8 @@ struct Experiment {
   std::size_t grasps = 100;
   int threads = 0;
   std::string weights = "S=1,R=1,C=1,W=1,A=1,V=1,zeta=1";
-  double stress_limit = 100e3;      // Pa
-  double volume_limit_cm3 = 100;
+  double stress_limit = FeasibilityLimits{}.stress_limit;            // Pa
+  double volume_limit_cm3 = FeasibilityLimits{}.max_volume * 1e6;  // cm^3
   std::vector<ObjectDef> objects;
   std::vector<TaskDef> tasks;
   std::vector<DesignDef> designs;

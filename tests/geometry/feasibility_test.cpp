@@ -76,10 +76,14 @@ TEST(Feasibility, IndicesFollowEquations11And14) {
   const Feasibility f = evaluate_feasibility(d, make_finger_mesh(d), limits);
   EXPECT_NEAR(f.V, 1 - 50.0 / 80.0, 1e-12);
   EXPECT_NEAR(f.zeta, 1 - 1.2e6 / 10e6, 1e-6);
-  // The paper's limits: 100 cm^3 and 100 kPa, which a 1.2 MPa finger exceeds.
-  const Feasibility paper = evaluate_feasibility(d, make_finger_mesh(d));
-  EXPECT_NEAR(paper.V, 0.5, 1e-12);
-  EXPECT_EQ(paper.zeta, 0.0);
+  // The defaults: the paper's 100 cm^3, and printed plastic's 25 MPa, which the 1.2 MPa finger meets.
+  const Feasibility defaults = evaluate_feasibility(d, make_finger_mesh(d));
+  EXPECT_NEAR(defaults.V, 0.5, 1e-12);
+  EXPECT_NEAR(defaults.zeta, 1 - 1.2e6 / 25e6, 1e-6);
+  // The paper's stated 100 kPa, which it exceeds.
+  FeasibilityLimits paper;
+  paper.stress_limit = 100e3;
+  EXPECT_EQ(evaluate_feasibility(d, make_finger_mesh(d), paper).zeta, 0.0);
   EXPECT_EQ(volume_index(120e-6, 100e-6), 0.0);
 }
 

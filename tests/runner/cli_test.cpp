@@ -44,19 +44,16 @@ TEST(Cli, ExportedPairReimportsWithTheSameVolume) {
   }
 }
 
-// The README's example: a gripper file with a body and a mount, and the fingers exported in mm for the printer.
-// Each STL reimports as one closed solid in millimetres: its volume is the reported one (mount included) x 1000^3,
-// its length along the approach the finger's, the plate's and the step's, 100 + 6 + 2 mm.
+// The README's example, as shipped (experiments/grippers/example.yaml): a gripper file with a body and a mount, and
+// the fingers exported in mm for the printer, into a folder that does not exist yet. Each STL reimports as one
+// closed solid in millimetres: its volume is the reported one (mount included) x 1000^3, its length along the
+// approach the finger's, the plate's and the step's, 100 + 6 + 2 mm.
 TEST(Cli, MountedFingersExportInMillimetresAsClosedSolids) {
-  const auto dir = test::temp_dir();
-  std::ofstream(dir / "gripper.yaml")
-      << "body:\n  - {box: [0.09, 0.06, 0.08], position: [0, 0, -0.04]}\nmax_stroke: 0.05\n"
-         "mount:\n  thickness: 0.006\n  footprint: [0.044, 0.035]\n"
-         "  holes: {diameter: 0.0045, pattern: {count: 2, spacing: 0.032, axis: y}, counterbore: {diameter: 0.008, depth: 0.003}}\n"
-         "  step: {height: 0.002, footprint: [0.01, 0.02]}\n";
+  const auto dir = test::temp_dir() / "new-folder";
+  const std::string gripper = std::string(GRIPPERLAB_SOURCE_DIR) + "/experiments/grippers/example.yaml";
   const CommandResult bare = run_gripperlab("finger --json");
-  const CommandResult r = run_gripperlab("finger --json --gripper " + (dir / "gripper.yaml").string() + " --export " +
-                                         (dir / "f").string() + " --unit mm");
+  const CommandResult r = run_gripperlab("finger --json --gripper " + gripper + " --export " + (dir / "f").string() +
+                                         " --unit mm");
   ASSERT_EQ(r.status, 0) << r.err;
   const double v = nlohmann::json::parse(r.out)["volume_cm3"].get<double>();
   const double plate_cm3 = 0.6 * 4.4 * 3.5;
@@ -84,8 +81,14 @@ TEST(Cli, MountedFingersExportInMillimetresAsClosedSolids) {
         EXPECT_FALSE(through(1.05 * 2.25)) << side << " hole at y " << y << ", direction " << k;
       }
   }
+  // The shipped scene that uses it plans side grasps around its body.
+  const CommandResult planned = run_gripperlab("plan --json -n 5 --object cylinder --task side --scene " +
+                                               std::string(GRIPPERLAB_SOURCE_DIR) +
+                                               "/experiments/scenes/table-example-gripper.yaml");
+  ASSERT_EQ(planned.status, 0) << planned.err;
+  EXPECT_EQ(nlohmann::json::parse(planned.out)["targets"].get<int>(), 5) << planned.out.substr(0, 300);
   // A stroke beyond the body's jaws is refused, naming both.
-  const CommandResult wide = run_gripperlab("finger --set stroke=0.06 --gripper " + (dir / "gripper.yaml").string());
+  const CommandResult wide = run_gripperlab("finger --set stroke=0.06 --gripper " + gripper);
   EXPECT_EQ(wide.status, 2);
   EXPECT_NE(wide.err.find("stroke 0.06 m exceeds the jaw travel of the gripper body ("), std::string::npos) << wide.err;
 }
