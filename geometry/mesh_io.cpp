@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -29,13 +30,26 @@ double unit_scale_from_name(const std::string& unit, const std::string& field) {
 
 namespace {
 
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
 // A PLY file's header, checked against the format before assimp reads it: assimp 5.2 loops for ever on some malformed
-// headers (a property type "i", found by the mesh fuzzer). Lines: ply, format, comment / obj_info, element NAME COUNT,
-// property TYPE NAME, property list TYPE TYPE NAME, end_header.
+// headers (a property type "i"; a header that opens "Ply", which assimp takes for PLY, with a bad format line: both
+// found by the mesh fuzzer). A file is PLY to assimp when it is named .ply or its first line opens "ply" in any case;
+// then the lines must be: ply, format, comment / obj_info, element NAME COUNT, property TYPE NAME, property list TYPE
+// TYPE NAME, end_header.
 void check_ply_header(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.substr(0, 3) != "ply") return;  // not PLY: assimp decides by content
+  const bool named_ply = lower(path.extension().string()) == ".ply";
+  const bool read = static_cast<bool>(std::getline(in, line));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (!named_ply && lower(line.substr(0, 3)) != "ply") return;  // not PLY: assimp decides by content
+  if (!read || line != "ply")
+    throw InputError(path.string() + ":1: PLY header: the first line is '" + line.substr(0, 40) +
+                     "'; rule: a PLY file opens with the line ply");
   static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort",  "int",     "uint",
                                                "float", "double", "int8",    "uint8",   "int16",   "uint16",
                                                "int32", "uint32", "float32", "float64"};

@@ -114,6 +114,16 @@ TEST(MeshIo, AMalformedPlyHeaderIsRefusedWithItsLine) {
     EXPECT_NE(error_of([&] { load_mesh_file(dir / "bad.ply"); }).find("bad.ply" + expected), std::string::npos)
         << error_of([&] { load_mesh_file(dir / "bad.ply"); });
   }
+  // Assimp takes "Ply" in any case for PLY, and a file named .ply for PLY whatever it opens with: it looped for ever on
+  // the mesh fuzzer's "Ply" header with a broken format line (its regression file). Each is held to the format too.
+  const std::string hang = "Ply\nformat ascii 1el01.\n. 3 7\n3 2 7 6\n";
+  const std::pair<std::string, std::string> named[] = {
+      {"hang.ply", hang}, {"hang.stl", hang}, {"hang.obj", "PLY\r\n" + body}, {"notply.ply", "solid s\nendsolid s\n"}};
+  for (const auto& [file, text] : named) {
+    write_text(dir / file, text);
+    const std::string e = error_of([&] { load_mesh_file(dir / file); });
+    EXPECT_NE(e.find(file + ":1: PLY header: the first line is '"), std::string::npos) << e;
+  }
 }
 
 TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
