@@ -64,10 +64,11 @@ if(GRIPPERLAB_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> geometry (report reads results,
-# never simulates).
+# Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> results -> geometry, and
+# runner -> results (the runner writes the results store; the report reads it and never simulates).
 add_subdirectory(geometry)
 add_subdirectory(sim)
+add_subdirectory(results)
 add_subdirectory(report)
 add_subdirectory(runner)
 

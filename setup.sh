@@ -3,8 +3,9 @@
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
 #   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace, clang for the tests), build, run the whole
-#                           test suite in Release and again under ASan + UBSan (there without the two end-to-end scripts),
-#                           then each libFuzzer target for FUZZ_SECONDS (default 20)
+#                           test suite in Release, then under ASan + UBSan every test that runs the code in-process (not
+#                           the end-to-end scripts, the program's own runs or the statistics), then each libFuzzer target
+#                           for FUZZ_SECONDS (default 20)
 #   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -77,7 +78,7 @@ case "${1:-}" in
     build build-sanitize Sanitize
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
-      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude "e2e|statistics"
+      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude "e2e|process|statistics"
     tests/fuzz/run_fuzzers.sh build-fuzz "${FUZZ_SECONDS:-20}" "$SIMBODY_PREFIX" ;;
   *)
     sed -n '2,12p' "$0"

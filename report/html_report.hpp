@@ -19,7 +19,7 @@
 #include <filesystem>
 #include <string>
 
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 namespace glab {
 

@@ -1,5 +1,5 @@
-# runner: the command line, configuration files and experiment batches (writing their results through report's
-# results database). It drives sim; the executable
+# runner: the command line, configuration files and experiment batches (writing their results into the results
+# store, results/). It drives sim; the executable
 # `gripperlab` is its thin main().
 add_library(runner
   cli.cpp
@@ -27,7 +27,7 @@ add_library(runner
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
 target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(runner PUBLIC geometry sim report nlohmann_json::nlohmann_json
+target_link_libraries(runner PUBLIC geometry sim results report nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp CLI11::CLI11 NLopt::nlopt gripperlab_warnings)
 
 # The version printed by --version and stored with every run.

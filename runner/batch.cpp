@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 #include "runner/detail/batch_progress.hpp"
 #include "runner/detail/cell_keys.hpp"
 #include "runner/detail/cell_runner.hpp"

@@ -1,4 +1,4 @@
-// The experiment runner: runs an experiment's cells into its results database (report/results_db.hpp), skipping
+// The experiment runner: runs an experiment's cells into its results database (results/results_db.hpp), skipping
 // work already done, and survives being killed.
 //
 // Cache: every evaluation (and every sweep) is stored under a content address, a hash of all its inputs: the

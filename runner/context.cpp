@@ -39,7 +39,7 @@ std::vector<std::string> nominal_clearance_warnings(const LoadedContext& ctx) {
 
 LoadedContext load_context(const ContextSpec& args) {
   LoadOptions mesh_options;
-  mesh_options.unit_scale = unit_scale_from_name(args.unit, "--unit");
+  mesh_options.unit_scale = unit_scale_from_name(args.unit, "the object's unit");
   const ResolvedObject obj = resolve_object(args.object, mesh_options);
   print_mesh_warnings(obj.name, obj.report);
   require_simulatable(obj);
@@ -63,12 +63,13 @@ LoadedContext load_context(const ContextSpec& args) {
     c.nominal_X_OG.linear() = c.scene.target.X_WO.linear().transpose() * R_WG;
     c.nominal_X_OG.translation() = c.scene.target.mesh->bounding_box().center();
   } else {
-    if (args.grasp.size() != 6) throw InputError("--grasp: expected 6 numbers: x y z (m) roll pitch yaw (degrees)");
+    if (args.grasp.size() != 6) throw InputError("the nominal grasp: " + std::to_string(args.grasp.size()) +
+                       " numbers; rule: 6 numbers, x y z (m) roll pitch yaw (degrees)");
     c.nominal_X_OG = pose_from_xyz_rpy_degrees(args.grasp);
   }
   if (args.molded) {
     if (args.mould_opening < c.gripper.design.min_opening() || args.mould_opening > c.gripper.design.max_opening())
-      throw InputError("--mould-opening " + std::to_string(args.mould_opening) + " m is outside the jaw range [" +
+      throw InputError("the mould opening " + std::to_string(args.mould_opening) + " m is outside the jaw range [" +
                        std::to_string(c.gripper.design.min_opening()) + ", " +
                        std::to_string(c.gripper.design.max_opening()) + "] m");
     c.gripper.custom_fingers = std::make_shared<const CustomFingers>(

@@ -354,7 +354,7 @@ StudyDef parse_study(const YAML::Node& node, const Experiment& e, std::map<std::
   try {
     parse_weights(st.weights);
   } catch (const InputError& err) {
-    throw InputError(s.at("weights") + ": key 'weights': " + err.what());
+    throw InputError(s.at("weights") + ": " + err.what());
   }
   const std::set<std::string> slice_keys = {"param", "from", "to", "steps"},
                               slice2_keys = {"param2", "from2", "to2", "steps2"}, sweep_keys = {"offsets", "expect"},
@@ -410,7 +410,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
   try {
     parse_weights(e.weights);
   } catch (const InputError& err) {
-    throw InputError(m.at("weights") + ": key 'weights': " + err.what());
+    throw InputError(m.at("weights") + ": " + err.what());
   }
   e.stress_limit = m.number("stress_limit", e.stress_limit, 1e-9, 1e15, "stress_limit > 0 (Pa)");
   e.volume_limit_cm3 = m.number("volume_limit", e.volume_limit_cm3, 1e-9, 1e9, "volume_limit > 0 (cm^3)");

@@ -34,7 +34,7 @@
 #pragma once
 
 #include "geometry/feasibility.hpp"
-#include "report/study_kind.hpp"
+#include "results/study_kind.hpp"
 #include "runner/optimizer.hpp"
 
 #include <filesystem>

@@ -97,18 +97,18 @@ Weights parse_weights(const std::string& text, Weights w) {
     double* target = key == "S" ? &w.S : key == "R" ? &w.R : key == "C" ? &w.C : key == "W" ? &w.W
                    : key == "A" ? &w.A : key == "V" ? &w.V : key == "zeta" ? &w.zeta : nullptr;
     if (!target)
-      throw InputError("--weights: unknown index '" + key + "' (the indices are S, R, C, W, A, V, zeta)");
-    if (eq == std::string::npos) throw InputError("--weights: '" + item + "' needs a value: " + key + "=NUMBER");
+      throw InputError("weights '" + text + "': unknown index '" + key + "' (the indices are S, R, C, W, A, V, zeta)");
+    if (eq == std::string::npos) throw InputError("weights '" + text + "': '" + item + "' needs a value: " + key + "=NUMBER");
     const std::string value = item.substr(eq + 1);
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(v))
-      throw InputError("--weights: " + key + "='" + value + "' is not a number");
-    if (v < 0) throw InputError("--weights: " + key + "=" + value + " is negative (weights must be >= 0)");
+      throw InputError("weights '" + text + "': " + key + "='" + value + "' is not a number");
+    if (v < 0) throw InputError("weights '" + text + "': " + key + "=" + value + " is negative (weights must be >= 0)");
     *target = v;
   }
   if (w.S + w.R + w.C + w.W + w.A + w.V + w.zeta <= 0)
-    throw InputError("--weights: every weight is 0; at least one index must count");
+    throw InputError("weights '" + text + "': every weight is 0; at least one index must count");
   return w;
 }
 

@@ -79,10 +79,13 @@ set(GRIPPERLAB_TEST_LIBS SimTKsimbody SimTKmath SimTKcommon LAPACK::LAPACK)
 gripperlab_test(deps_tests
   deps/simbody_patches_test.cpp)
 
+set(GRIPPERLAB_TEST_LIBS results)
+gripperlab_test(results_tests
+  results/results_db_test.cpp
+  results/detail/grasp_codec_test.cpp)
+
 set(GRIPPERLAB_TEST_LIBS report)
 gripperlab_test(report_tests
-  report/results_db_test.cpp
-  report/detail/grasp_codec_test.cpp
   report/snapshot_test.cpp
   report/svg_chart_test.cpp
   report/compare_test.cpp)
@@ -97,14 +100,20 @@ gripperlab_test(runner_tests
   runner/context_test.cpp
   runner/optimizer_test.cpp
   runner/experiment_test.cpp
-  runner/batch_test.cpp
+  runner/batch_test.cpp)
+add_dependencies(runner_tests gripperlab)
+# The tests that drive the gripperlab program as a user does, in processes of its own: its commands and exit codes,
+# kills at every write, full disks, outputs, a database at scale. Label `process`: they test what the program does
+# with files and signals, and run in Release; the sanitizer pass runs the code in-process (every other test, and
+# the fuzz targets) instead of these whole runs again.
+gripperlab_test(runner_process_tests LABEL process
   runner/cli_test.cpp
   runner/exit_codes_test.cpp
   runner/kill_points_test.cpp
   runner/outputs_test.cpp
   runner/commands/optimize_command_test.cpp
   runner/results_scale_test.cpp)
-add_dependencies(runner_tests gripperlab)
+add_dependencies(runner_process_tests gripperlab)
 
 # Fuzzing: the targets (tests/fuzz/fuzz_targets.hpp) in a library; the suite runs each over its seeds and the inputs
 # that once crashed it, and with GRIPPERLAB_FUZZ each gets a libFuzzer program, fuzz_NAME (tests/fuzz/run_fuzzers.sh).
@@ -141,7 +150,8 @@ set_tests_properties(Slurm.ArrayOfShardsThenMergeEqualsOneRun PROPERTIES SKIP_RE
                      RUN_SERIAL TRUE LABELS e2e)
 
 # The two scripts above and below carry the label e2e: they drive the gripperlab program from the outside (a
-# cluster, a browser) and are run in Release; the sanitizer pass (`ctest -LE e2e`) runs every test of the code.
+# cluster, a browser) and are run in Release; the sanitizer pass leaves out e2e, process and statistics
+# (`ctest -LE "e2e|process|statistics"`).
 
 # End to end: the quickstart's report in headless Chromium (tests/report/report_browser_test.sh): every image
 # loads, nothing on the console, a screenshot that is not blank. Skipped (exit 77) without the chromium package.

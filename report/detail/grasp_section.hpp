@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "report/detail/report_pictures.hpp"
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 namespace glab {
 

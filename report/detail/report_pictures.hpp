@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 #include "report/snapshot.hpp"
 
 namespace glab {

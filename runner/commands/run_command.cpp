@@ -13,8 +13,8 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/output_file.hpp"
-#include "report/results_db.hpp"
-#include "report/results_export.hpp"
+#include "results/results_db.hpp"
+#include "results/results_export.hpp"
 #include "report/compare.hpp"
 #include "report/html_report.hpp"
 #include "runner/batch.hpp"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 #include "runner/batch.hpp"
 #include "runner/detail/batch_progress.hpp"
 #include "runner/experiment.hpp"

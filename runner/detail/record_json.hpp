@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 #include "runner/optimizer.hpp"
 #include "sim/evaluation.hpp"
 

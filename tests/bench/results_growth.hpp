@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "geometry/content_hash.hpp"
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 namespace glab::growth {
 

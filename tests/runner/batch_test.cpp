@@ -17,12 +17,12 @@
 #include <tuple>
 #include <cmath>
 
-#include "../report/schema3.hpp"
+#include "../results/schema3.hpp"
 #include "../test_support.hpp"
 #include "geometry/mesh_io.hpp"
 #include "geometry/shapes.hpp"
 #include "report/html_report.hpp"
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 #include "runner/detail/record_json.hpp"
 
 namespace glab {

@@ -70,7 +70,8 @@ TEST(Context, AGivenGraspIsMetresAndDegrees) {
   EXPECT_TRUE(c.nominal_X_OG.translation().isApprox(Eigen::Vector3d(0.01, 0, 0.03), 1e-15));
   EXPECT_TRUE((c.nominal_X_OG.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
   spec.grasp = {1, 2, 3};
-  EXPECT_NE(test::error_of([&] { load_context(spec); }).find("--grasp: expected 6 numbers"), std::string::npos);
+  EXPECT_NE(test::error_of([&] { load_context(spec); }).find("the nominal grasp: 3 numbers; rule: 6 numbers"),
+            std::string::npos);
 }
 
 TEST(Context, TheMouldOpeningMustLieInTheJawRange) {
@@ -78,7 +79,7 @@ TEST(Context, TheMouldOpeningMustLieInTheJawRange) {
   spec.object = "cylinder";
   spec.molded = true;
   spec.mould_opening = 0.2;  // the default jaw opens 0 to 0.05 m
-  EXPECT_NE(test::error_of([&] { load_context(spec); }).find("--mould-opening 0.2"), std::string::npos);
+  EXPECT_NE(test::error_of([&] { load_context(spec); }).find("the mould opening 0.2"), std::string::npos);
 }
 
 }  // namespace

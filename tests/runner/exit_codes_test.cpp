@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "../report/schema3.hpp"
+#include "../results/schema3.hpp"
 #include "../test_support.hpp"
 #include "gripperlab_process.hpp"
 

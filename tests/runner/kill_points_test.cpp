@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-#include "../report/schema3.hpp"
+#include "../results/schema3.hpp"
 #include "../test_support.hpp"
 #include "gripperlab_process.hpp"
 

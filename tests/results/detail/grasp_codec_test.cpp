@@ -1,6 +1,6 @@
 // The grasp records' typed-column format: every record comes back as it went in, to the bit and to the same text,
 // whichever columns its fields landed in; damaged values are an error naming the file.
-#include "report/detail/grasp_codec.hpp"
+#include "results/detail/grasp_codec.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 namespace glab {
 

@@ -1,5 +1,5 @@
 // The results database: round trips, no doubling, digests that see results and not timings, merging, bad files.
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>

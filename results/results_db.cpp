@@ -1,4 +1,4 @@
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 #include <unistd.h>
 
@@ -10,14 +10,14 @@
 #include <map>
 
 #include "geometry/errors.hpp"
-#include "report/detail/grasp_codec.hpp"
-#include "report/detail/keyframe_codec.hpp"
+#include "results/detail/grasp_codec.hpp"
+#include "results/detail/keyframe_codec.hpp"
 
 namespace glab {
 namespace {
 
 constexpr int kApplicationId = 0x474c4142;  // "GLAB"
-// 4: grasp records in typed columns (report/detail/grasp_codec.hpp); 3: keyframes, grasp records as JSON text (migrated
+// 4: grasp records in typed columns (results/detail/grasp_codec.hpp); 3: keyframes, grasp records as JSON text (migrated
 // in place when opened for writing); 2: keys are XXH3-128 (32 hex digits); 1 had 64-bit FNV-1a keys
 constexpr int kSchemaVersion = 4;
 constexpr int kMigratableVersion = 3;

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "geometry/content_hash.hpp"
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 namespace glab::test {
 

@@ -1,4 +1,4 @@
-#include "report/detail/keyframe_codec.hpp"
+#include "results/detail/keyframe_codec.hpp"
 
 #include <cstring>
 

@@ -1,4 +1,4 @@
-#include "report/detail/grasp_codec.hpp"
+#include "results/detail/grasp_codec.hpp"
 
 #include <algorithm>
 #include <array>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/results_db.hpp"
+#include "results/results_db.hpp"
 
 namespace glab::keyframe_codec {
 

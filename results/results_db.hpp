@@ -6,7 +6,7 @@
 //   designs           key (of the parameters) -> parameters in user units
 //   evaluations       key (content hash of every input) -> kind (evaluation | sweep), labels, indices, summary
 //   grasps            per evaluation: round (0 targets, 1 perturbed, 2 swept), position, outcome, the record in typed
-//                     columns (report/detail/grasp_codec.hpp, docs/results-format.md), wall_ms
+//                     columns (results/detail/grasp_codec.hpp, docs/results-format.md), wall_ms
 //   cells             key -> experiment, ordinal, kind, object, task, design, definition, result
 //   cell_evaluations  the evaluations of a cell, in order, with their labels (slice point, trial number, ...)
 //   keyframes         per evaluation: the representative grasps (the first of each outcome), their frames as float32
@@ -20,7 +20,7 @@
 
 #include "geometry/content_hash.hpp"
 #include "geometry/pose_json.hpp"
-#include "report/study_kind.hpp"
+#include "results/study_kind.hpp"
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -141,7 +141,7 @@ class ResultsDb {
   // A compact copy of the whole database at `to` (VACUUM INTO), which must not exist.
   void copy_to(const std::filesystem::path& to) const;
   // evaluations.csv (one row per evaluation of each cell) and grasps.csv (one row per grasp of each cell), each row
-  // named by its cell's study, object, task and design, with its slice point or sweep offset (report/results_export.cpp).
+  // named by its cell's study, object, task and design, with its slice point or sweep offset (results/results_export.cpp).
   void export_csv(const std::filesystem::path& dir) const;
 
  private:

@@ -7,7 +7,7 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/output_file.hpp"
-#include "report/results_export.hpp"
+#include "results/results_export.hpp"
 
 namespace glab {
 namespace {
