@@ -4,7 +4,7 @@
 // fixed table; two box fingers 0.10 x 0.02 x 0.025 m on slides of a base that follows the script exactly (a
 // kinematic body: ideal position servos, needing no gravity compensation); 0.06 m open, closing at 30 N each;
 // friction 0.11 finger-object, 0.26 object-table; the 1.517 s script at 1 ms; the same offsets and success rule.
-//   usage: grasp_ode [N=100] [dt=0.001] [mu=0.11] [iters=50]
+//   usage: grasp_ode [N=100] [dt=0.001] [mu=0.11] [iters=30]
 // Prints "grasps=N success=K mean_ms_per_grasp=X steps_per_grasp=S" (the wall time of the N grasps, one thread).
 #include <ode/ode.h>
 
@@ -123,12 +123,12 @@ bool grasp(Scene& s, double dt, double dx, double dy, double dz) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> o = {{"N", "100"}, {"dt", "0.001"}, {"mu", "0.11"}, {"iters", "50"}};
+  std::map<std::string, std::string> o = {{"N", "100"}, {"dt", "0.001"}, {"mu", "0.11"}, {"iters", "30"}};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto eq = a.find('=');
     if (eq == std::string::npos || !o.count(a.substr(0, eq))) {
-      std::fprintf(stderr, "grasp_ode: unknown argument '%s'; usage: grasp_ode [N=100] [dt=0.001] [mu=0.11] [iters=50]\n", argv[i]);
+      std::fprintf(stderr, "grasp_ode: unknown argument '%s'; usage: grasp_ode [N=100] [dt=0.001] [mu=0.11] [iters=30]\n", argv[i]);
       return 1;
     }
     o[a.substr(0, eq)] = a.substr(eq + 1);
