@@ -34,12 +34,15 @@ Index flatten(const ResultsDb& db, const std::string& experiment) {
       for (const char* k : {"Q", "Q_low", "Q_high", "valid", "accepted", "x", "invalid_reason", "repeat_of", "phase"})
         label.erase(k);
       Flat flat;
+      // Stored values are read with at(): json's const [] on a missing key is undefined, at() throws json's
+      // out_of_range, which the commands turn into exit 2 naming the file (a damaged database, the fuzzer's find).
+      const json& x = e->indices;
       if (e->kind == "sweep") {
-        for (const auto& [k, v] : e->indices["classes"].items()) flat["share " + k] = {v["share"].get<double>(), 0, 0, false};
+        for (const auto& [k, v] : x.at("classes").items()) flat["share " + k] = {v.at("share").get<double>(), 0, 0, false};
       } else if (e->summary.value("valid", true)) {
         for (const char* k : {"S", "R", "C", "W", "A"})
-          flat[k] = {e->indices[k]["value"], e->indices[k]["low"], e->indices[k]["high"], true};
-        for (const char* k : {"V", "zeta", "Q"}) flat[k] = {e->indices[k].get<double>(), 0, 0, false};
+          flat[k] = {x.at(k).at("value"), x.at(k).at("low"), x.at(k).at("high"), true};
+        for (const char* k : {"V", "zeta", "Q"}) flat[k] = {x.at(k).get<double>(), 0, 0, false};
       }
       out[{name, label.empty() ? std::string() : label.dump()}] = flat;
     }

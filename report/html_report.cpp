@@ -205,7 +205,8 @@ ClassStrip sweep_strip(const CellData& c, const json& axis, const std::vector<St
   strip.x_label = name + " offset (" + (angle ? "deg" : "mm") + ")";
   std::vector<std::pair<double, std::string>> points;
   for (const StoredGrasp& g : grasps) {
-    const json& o = g.record["offset"];
+    if (!g.record.contains("offset")) continue;  // json's const [] on a missing key is undefined
+    const json& o = g.record.at("offset");
     if (o.empty()) continue;
     points.push_back({o[0].get<double>() * (angle ? 1 : 1e3), g.record.value("class", g.outcome)});
   }
@@ -257,7 +258,8 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
                               html_escape(e.indices["nominal"]["class"].get<std::string>()) + ".";
   if (offsets.size() == 1) return nominal + figure(svg_class_strip(sweep_strip(c, offsets[0], grasps)), caption);
   for (const StoredGrasp& g : grasps) {
-    const json& o = g.record["offset"];
+    if (!g.record.contains("offset")) continue;  // json's const [] on a missing key is undefined
+    const json& o = g.record.at("offset");
     if (o.empty()) continue;
     const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
     if (std::find(m.x.begin(), m.x.end(), a) == m.x.end()) m.x.push_back(a);
@@ -267,7 +269,8 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
   std::sort(m.y.begin(), m.y.end());
   m.cls.assign(m.y.size(), std::vector<std::string>(m.x.size()));
   for (const StoredGrasp& g : grasps) {
-    const json& o = g.record["offset"];
+    if (!g.record.contains("offset")) continue;  // json's const [] on a missing key is undefined
+    const json& o = g.record.at("offset");
     if (o.empty()) continue;
     const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
     const auto cx = std::find(m.x.begin(), m.x.end(), a) - m.x.begin(), cy = std::find(m.y.begin(), m.y.end(), b) - m.y.begin();

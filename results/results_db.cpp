@@ -467,8 +467,10 @@ std::optional<TriangleMesh> ResultsDb::mesh(const std::string& key) const {
                   " bytes are not whole records");
   m.vertices.resize(v.size() / sizeof(Eigen::Vector3d));
   m.faces.resize(f.size() / sizeof(m.faces[0]));
-  std::memcpy(static_cast<void*>(m.vertices.data()), v.data(), m.vertices.size() * sizeof(Eigen::Vector3d));
-  std::memcpy(m.faces.data(), f.data(), m.faces.size() * sizeof(m.faces[0]));
+  // memcpy of nothing still needs a valid pointer, and an empty vector has none.
+  if (!m.vertices.empty())
+    std::memcpy(static_cast<void*>(m.vertices.data()), v.data(), m.vertices.size() * sizeof(Eigen::Vector3d));
+  if (!m.faces.empty()) std::memcpy(m.faces.data(), f.data(), m.faces.size() * sizeof(m.faces[0]));
   for (const Eigen::Vector3d& p : m.vertices)
     if (!p.allFinite()) throw damaged("a vertex is not finite");
   for (const auto& face : m.faces)

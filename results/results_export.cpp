@@ -125,12 +125,16 @@ void write_evaluations(const std::vector<Row>& rows, std::ostream& ev) {
   }
 }
 
+// Every stored value is read with at(): json's const operator[] on a missing key or index is undefined (a damaged
+// record read freed memory, the results_db fuzzer's find), where at() throws json's out_of_range, which the commands
+// turn into exit 2 naming the file.
 void write_grasps(const ResultsDb& db, const std::vector<Row>& rows, std::ostream& gr) {
   std::vector<std::string> axes;  // every sweep axis of the database, in first-seen order
   for (const Row& r : rows)
     if (r.evaluation.summary.contains("offsets"))
-      for (const json& a : r.evaluation.summary["offsets"])
-        if (std::find(axes.begin(), axes.end(), a["axis"].get<std::string>()) == axes.end()) axes.push_back(a["axis"]);
+      for (const json& a : r.evaluation.summary.at("offsets"))
+        if (std::find(axes.begin(), axes.end(), a.at("axis").get<std::string>()) == axes.end())
+          axes.push_back(a.at("axis"));
   gr << kNameColumns;
   for (const std::string& a : axes) gr << "," << offset_column(a);
   gr << ",cell,evaluation,round,position,grasp_index,outcome,class,end_reason,before_x,before_y,before_z,before_qw,"
@@ -139,7 +143,7 @@ void write_grasps(const ResultsDb& db, const std::vector<Row>& rows, std::ostrea
   for (const Row& r : rows) {
     std::vector<std::string> own_axes;
     if (r.evaluation.summary.contains("offsets"))
-      for (const json& a : r.evaluation.summary["offsets"]) own_axes.push_back(a["axis"]);
+      for (const json& a : r.evaluation.summary.at("offsets")) own_axes.push_back(a.at("axis"));
     for (const StoredGrasp& g : db.grasp_summaries(r.evaluation.key)) {
       const json& rec = g.record;
       gr << name_fields(r);
@@ -147,19 +151,19 @@ void write_grasps(const ResultsDb& db, const std::vector<Row>& rows, std::ostrea
         gr << ",";
         const auto at = std::find(own_axes.begin(), own_axes.end(), a) - own_axes.begin();
         if (at == static_cast<std::ptrdiff_t>(own_axes.size()) || !rec.contains("offset")) continue;
-        const json& o = rec["offset"];  // [] for the nominal grasp: offset 0 on every axis
-        gr << (o.empty() ? "0" : num(o[static_cast<std::size_t>(at)].get<double>()));
+        const json& o = rec.at("offset");  // [] for the nominal grasp: offset 0 on every axis
+        gr << (o.empty() ? "0" : num(o.at(static_cast<std::size_t>(at)).get<double>()));
       }
       gr << "," << r.cell.key << "," << r.evaluation.key << "," << g.round << "," << g.position << ","
-         << (rec.contains("index") ? std::to_string(rec["index"].get<long long>()) : std::string()) << ","
+         << (rec.contains("index") ? std::to_string(rec.at("index").get<long long>()) : std::string()) << ","
          << g.outcome << "," << csv_field(rec.value("class", "")) << "," << csv_field(rec.value("end_reason", ""));
       for (const char* pose : {"X_GO_before", "X_GO_after"}) {
-        for (int i = 0; i < 3; ++i) gr << "," << num(rec[pose]["position"][i]);
-        for (int i = 0; i < 4; ++i) gr << "," << num(rec[pose]["quaternion_wxyz"][i]);
+        for (int i = 0; i < 3; ++i) gr << "," << num(rec.at(pose).at("position").at(i));
+        for (int i = 0; i < 4; ++i) gr << "," << num(rec.at(pose).at("quaternion_wxyz").at(i));
       }
-      gr << "," << num(rec["interference"]) << "," << num(rec["slip_m"]) << "," << num(rec["wrench_epsilon"]) << ","
-         << num(rec["wrench_volume"]) << "," << num(rec["sim_time_s"]) << "," << rec["steps"].get<long long>() << ","
-         << num(g.wall_ms) << "\n";
+      gr << "," << num(rec.at("interference")) << "," << num(rec.at("slip_m")) << ","
+         << num(rec.at("wrench_epsilon")) << "," << num(rec.at("wrench_volume")) << "," << num(rec.at("sim_time_s"))
+         << "," << rec.at("steps").get<long long>() << "," << num(g.wall_ms) << "\n";
     }
   }
 }
