@@ -197,6 +197,14 @@ std::string slice_section(const CellData& c) {
 }
 
 // A 1-D sweep along its axis, in mm or degrees (the records hold m or degrees), one cell per offset.
+// A swept grasp's offset, one value per axis; empty for the nominal grasp and for a record without one (json's
+// const [] on a missing key is undefined, so it is looked up).
+const json& swept_offset(const StoredGrasp& g) {
+  static const json none = json::array();
+  const auto it = g.record.find("offset");
+  return it == g.record.end() ? none : *it;
+}
+
 ClassStrip sweep_strip(const CellData& c, const json& axis, const std::vector<StoredGrasp>& grasps) {
   const std::string name = axis["axis"];
   const bool angle = name == "roll" || name == "yaw";
@@ -205,8 +213,7 @@ ClassStrip sweep_strip(const CellData& c, const json& axis, const std::vector<St
   strip.x_label = name + " offset (" + (angle ? "deg" : "mm") + ")";
   std::vector<std::pair<double, std::string>> points;
   for (const StoredGrasp& g : grasps) {
-    if (!g.record.contains("offset")) continue;  // json's const [] on a missing key is undefined
-    const json& o = g.record.at("offset");
+    const json& o = swept_offset(g);
     if (o.empty()) continue;
     points.push_back({o[0].get<double>() * (angle ? 1 : 1e3), g.record.value("class", g.outcome)});
   }
@@ -258,8 +265,7 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
                               html_escape(e.indices["nominal"]["class"].get<std::string>()) + ".";
   if (offsets.size() == 1) return nominal + figure(svg_class_strip(sweep_strip(c, offsets[0], grasps)), caption);
   for (const StoredGrasp& g : grasps) {
-    if (!g.record.contains("offset")) continue;  // json's const [] on a missing key is undefined
-    const json& o = g.record.at("offset");
+    const json& o = swept_offset(g);
     if (o.empty()) continue;
     const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
     if (std::find(m.x.begin(), m.x.end(), a) == m.x.end()) m.x.push_back(a);
@@ -269,8 +275,7 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
   std::sort(m.y.begin(), m.y.end());
   m.cls.assign(m.y.size(), std::vector<std::string>(m.x.size()));
   for (const StoredGrasp& g : grasps) {
-    if (!g.record.contains("offset")) continue;  // json's const [] on a missing key is undefined
-    const json& o = g.record.at("offset");
+    const json& o = swept_offset(g);
     if (o.empty()) continue;
     const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
     const auto cx = std::find(m.x.begin(), m.x.end(), a) - m.x.begin(), cy = std::find(m.y.begin(), m.y.end(), b) - m.y.begin();
