@@ -21,6 +21,7 @@ add_library(geometry
   mesh_boolean.cpp
   molded_finger.cpp
   output_file.cpp
+  input_files.cpp
   detail/polygon.cpp
   detail/arrangement.cpp)
 target_include_directories(geometry PUBLIC ${PROJECT_SOURCE_DIR})

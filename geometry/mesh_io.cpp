@@ -9,12 +9,14 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "geometry/errors.hpp"
+#include "geometry/input_files.hpp"
 #include "geometry/output_file.hpp"
 
 namespace glab {
@@ -35,13 +37,108 @@ std::string lower(std::string s) {
   return s;
 }
 
+// A PLY element as its header declares it: its count and its properties, each a scalar or a list (count type, then
+// value type).
+struct PlyProperty {
+  bool list = false;
+  std::string count_type, type;
+};
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+std::size_t ply_type_bytes(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "double" || t == "float64") return 8;
+  return 4;
+}
+
+// A PLY body checked against its header before assimp reads it, so that no count makes it allocate more than the file
+// holds (a list count of 3e18 in an ASCII face made assimp 5.2 ask for 3.3 GB: the mesh fuzzer's find). ASCII: one
+// element a line, each a number per scalar and, per list, a count c (a whole number) and c numbers. Binary: every
+// element's bytes, its lists' counts included, within the file.
+void check_ply_body(const std::filesystem::path& path, const std::string& bytes, std::size_t at,
+                    const std::string& format, const std::vector<PlyElement>& elements, int header_lines) {
+  const auto fail = [&](const std::string& where, const std::string& why) {
+    throw InputError(path.string() + ":" + where + ": PLY body: " + why +
+                     "; rule: the elements the header declares, each property's values in the file");
+  };
+  if (format == "ascii") {
+    std::istringstream in(bytes.substr(at));
+    int n = header_lines;
+    std::string line;
+    for (const PlyElement& e : elements)
+      for (std::uint64_t k = 0; k < e.count; ++k) {
+        ++n;
+        if (!std::getline(in, line))
+          fail(std::to_string(n), "the file ends at " + e.name + " " + std::to_string(k) + " of " +
+                                      std::to_string(e.count));
+        std::istringstream words(line);
+        std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+        std::size_t used = 0;
+        for (const PlyProperty& p : e.properties) {
+          if (!p.list) {
+            ++used;
+            continue;
+          }
+          if (used >= w.size() || w[used].find_first_not_of("0123456789") != std::string::npos || w[used].size() > 9)
+            fail(std::to_string(n), e.name + " " + std::to_string(k) + ": the list count '" +
+                                        (used < w.size() ? w[used].substr(0, 20) : std::string()) +
+                                        "' is not a whole number below 10^9");
+          used += 1 + std::stoul(w[used]);
+        }
+        if (used > w.size())
+          fail(std::to_string(n), e.name + " " + std::to_string(k) + " has " + std::to_string(w.size()) +
+                                      " values where its properties take " + std::to_string(used));
+      }
+    return;
+  }
+  const bool little = format == "binary_little_endian";
+  const auto read_count = [&](std::size_t where, const std::string& type) {
+    const std::size_t size = ply_type_bytes(type);
+    std::uint64_t v = 0;
+    for (std::size_t b = 0; b < size; ++b)
+      v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[where + (little ? b : size - 1 - b)]))
+           << (8 * b);
+    const bool is_signed = type == "char" || type == "short" || type == "int" || type.rfind("int", 0) == 0;
+    if (is_signed && size < 8 && (v >> (8 * size - 1)) & 1) return std::numeric_limits<std::uint64_t>::max();
+    return v;
+  };
+  std::size_t offset = at;
+  for (const PlyElement& e : elements)
+    for (std::uint64_t k = 0; k < e.count; ++k)
+      for (const PlyProperty& p : e.properties) {
+        const std::size_t head = ply_type_bytes(p.list ? p.count_type : p.type);
+        if (bytes.size() - offset < head)
+          fail("byte " + std::to_string(offset), "the file ends at " + e.name + " " + std::to_string(k) + " of " +
+                                                     std::to_string(e.count));
+        if (!p.list) {
+          offset += head;
+          continue;
+        }
+        const std::uint64_t c = read_count(offset, p.count_type);
+        offset += head;
+        const std::uint64_t need = ply_type_bytes(p.type);
+        if (c > (bytes.size() - offset) / need)
+          fail("byte " + std::to_string(offset - head),
+               e.name + " " + std::to_string(k) + ": a list of " +
+                   (c == std::numeric_limits<std::uint64_t>::max() ? std::string("a negative count")
+                                                                     : std::to_string(c) + " values") +
+                   " where " + std::to_string(bytes.size() - offset) + " bytes remain");
+        offset += static_cast<std::size_t>(c * need);
+      }
+}
+
 // A PLY file's header, checked against the format before assimp reads it: assimp 5.2 loops for ever on some malformed
 // headers (a property type "i"; a header that opens "Ply", which assimp takes for PLY, with a bad format line: both
 // found by the mesh fuzzer). A file is PLY to assimp when it is named .ply or its first line opens "ply" in any case;
 // then the lines must be: ply, format, comment / obj_info, element NAME COUNT, property TYPE NAME, property list TYPE
-// TYPE NAME, end_header.
-void check_ply_header(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+// TYPE NAME, end_header. The body is then held to the header (check_ply_body).
+void check_ply_header(const std::filesystem::path& path, const std::string& bytes) {
+  std::istringstream in(bytes);
   std::string line;
   const bool named_ply = lower(path.extension().string()) == ".ply";
   const bool read = static_cast<bool>(std::getline(in, line));
@@ -58,7 +155,8 @@ void check_ply_header(const std::filesystem::path& path) {
                      "; rule: ply, format, element NAME COUNT, property TYPE NAME or property list TYPE TYPE NAME, "
                      "end_header");
   };
-  bool elements = false;
+  std::vector<PlyElement> elements;
+  std::string format;
   for (int n = 2; n <= 10000; ++n) {
     if (!std::getline(in, line)) fail(n, "no end_header");
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -66,7 +164,12 @@ void check_ply_header(const std::filesystem::path& path) {
     std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
     if (w.empty()) fail(n, "an empty line");
     if (w[0] == "end_header") {
-      if (!elements) fail(n, "no element");
+      if (elements.empty()) fail(n, "no element");
+      if (format.empty()) fail(n, "no format line");
+      for (const PlyElement& e : elements)
+        if (e.count > 0 && e.properties.empty()) fail(n, "element " + e.name + " has no property");
+      const std::streamoff body_at = in.tellg();
+      check_ply_body(path, bytes, body_at < 0 ? bytes.size() : static_cast<std::size_t>(body_at), format, elements, n);
       return;
     }
     if (w[0] == "comment" || w[0] == "obj_info") continue;
@@ -74,13 +177,15 @@ void check_ply_header(const std::filesystem::path& path) {
       if (w.size() != 3 || w[2] != "1.0" ||
           (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         fail(n, "format '" + line + "'");
+      format = w[1];
     } else if (w[0] == "element") {
       if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos || w[2].size() > 10)
         fail(n, "element '" + line + "'");
-      elements = true;
+      elements.push_back({w[1], std::stoull(w[2]), {}});
     } else if (w[0] == "property") {
       const bool list = w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) && kTypes.count(w[3]);
-      if (!elements || !(list || (w.size() == 3 && kTypes.count(w[1])))) fail(n, "property '" + line + "'");
+      if (elements.empty() || !(list || (w.size() == 3 && kTypes.count(w[1])))) fail(n, "property '" + line + "'");
+      elements.back().properties.push_back(list ? PlyProperty{true, w[2], w[3]} : PlyProperty{false, "", w[1]});
     } else {
       fail(n, "'" + line.substr(0, 40) + "'");
     }
@@ -99,12 +204,16 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
   if (!(options.unit_scale > 0) || !std::isfinite(options.unit_scale))
     throw InputError(name + ": unit scale " + std::to_string(options.unit_scale) + " must be a positive number");
 
-  check_ply_header(path);
+  const std::shared_ptr<const std::string> bytes = read_input_file(path, "mesh", kMaxMeshBytes);
+  check_ply_header(path, *bytes);
   Assimp::Importer importer;
   // Node transforms are applied so multi-part scenes come out in one frame. Polygons are triangulated below, not by
   // assimp's Triangulate step: Debian's assimp 5.2 aborts on an internal assertion there for some malformed faces
   // (the mesh fuzzer's find), where a user's file must get an error.
-  const aiScene* scene = importer.ReadFile(name, aiProcess_PreTransformVertices);
+  // From the bytes read once (geometry/input_files.hpp); the extension is assimp's hint, as a file name's would be.
+  const std::string hint = lower(path.extension().string()).substr(path.has_extension() ? 1 : 0);
+  const aiScene* scene = importer.ReadFileFromMemory(bytes->data(), bytes->size(), aiProcess_PreTransformVertices,
+                                                     hint.c_str());
   if (!scene) {
     std::string why = importer.GetErrorString();
     for (char& c : why)

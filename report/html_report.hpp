@@ -26,6 +26,9 @@ namespace glab {
 struct ReportOptions {
   int snapshot_width = 480, snapshot_height = 360;
   std::size_t max_grasp_pictures = 12;  // cells whose grasps get pictures (the first ones)
+  // false: every mesh and keyframe is still read from the database and framed, but nothing is drawn: every picture's
+  // source is empty (the fuzzer reads damaged databases so, and draws one input in 16).
+  bool draw = true;
 };
 
 // Writes the report of `experiment` (its latest expansion's cells). Throws InputError when the experiment is not in

@@ -107,6 +107,7 @@ void require_same_experiment(const ResultsDb& db, const Experiment& e, const std
 }  // namespace
 
 BatchSummary run_batch(const Experiment& e, const BatchOptions& o) {
+  const InputFilesScope inputs(e.inputs);
   const StopSignals signals;
   const auto start = Clock::now();
   const std::vector<Cell> cells = expand_cells(e);

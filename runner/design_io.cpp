@@ -101,11 +101,7 @@ FingerDesign parse_design_yaml(const std::string& text, const std::string& sourc
 }
 
 FingerDesign load_design_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the design file (no such file or not readable)");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_design_yaml(text.str(), path.string());
+  return parse_design_yaml(read_text_file(path.string(), "design"), path.string());
 }
 
 FingerDesign design_with_overrides(const std::string& file, const std::vector<std::string>& overrides) {

@@ -389,7 +389,11 @@ StudyDef parse_study(const YAML::Node& node, const Experiment& e, std::map<std::
 }  // namespace
 
 Experiment load_experiment(const std::filesystem::path& file) {
-  return parse_experiment(read_text_file(file.string(), "experiment"), file);
+  auto inputs = std::make_shared<InputFiles>();
+  const InputFilesScope scope(inputs);
+  Experiment e = parse_experiment(read_text_file(file.string(), "experiment"), file);
+  e.inputs = std::move(inputs);
+  return e;
 }
 
 Experiment parse_experiment(const std::string& text, const std::filesystem::path& source_path) {

@@ -34,10 +34,12 @@
 #pragma once
 
 #include "geometry/feasibility.hpp"
+#include "geometry/input_files.hpp"
 #include "results/study_kind.hpp"
 #include "runner/optimizer.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,6 +119,9 @@ struct Experiment {
   std::vector<TaskDef> tasks;
   std::vector<DesignDef> designs;
   std::vector<StudyDef> studies;
+  // The bytes of every file it names, each read once: by load_experiment's checks, then by the run's keys and loaders
+  // (run_batch reads through it; geometry/input_files.hpp).
+  std::shared_ptr<InputFiles> inputs = std::make_shared<InputFiles>();
 };
 
 struct Cell {

@@ -7,7 +7,9 @@
 
 namespace glab {
 
-// work(i) for every i in [0, n) on at most `threads` threads, the caller's among them. work must not throw.
+// work(i) for every i in [0, n) on at most `threads` threads, the caller's among them. When a thread cannot be
+// started (the system's limit), the threads started finish and std::runtime_error says so, with the count; when
+// work throws, the other threads stop taking indices and the first exception is rethrown on the caller's thread.
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& work);
 
 // A thread count from the user: `requested`, or one per core for 0.

@@ -57,7 +57,7 @@ std::string Pictures::shoot(const std::vector<DrawItem>& items, const Eigen::Vec
   const std::vector<DrawItem> framed(drawn.begin(), focus ? drawn.begin() + static_cast<std::ptrdiff_t>(focus)
                                                           : drawn.end());
   const Camera camera = frame_items(framed, direction);
-  const std::string uri = png_data_uri(render(drawn, camera, width_, height_));
+  const std::string uri = draw_ ? png_data_uri(render(drawn, camera, width_, height_)) : "";
   owned_.clear();
   return uri;
 }
@@ -119,7 +119,7 @@ std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const 
     const Eigen::Vector3d follow = fr.X_WO * c_O - r.X_WO * c_O;
     camera.eye += follow;
     camera.target += follow;
-    uris.push_back(png_data_uri(render(with_meshes(items), camera, width, height)));
+    uris.push_back(draw_ ? png_data_uri(render(with_meshes(items), camera, width, height)) : "");
     owned_.clear();
   }
   return uris;

@@ -16,7 +16,9 @@ Rgb outcome_rgb(const std::string& outcome);
 
 class Pictures {
  public:
-  Pictures(const ResultsDb& db, int width, int height) : db_(db), width_(width), height_(height) {}
+  // draw false: the meshes are read and every picture framed, but none drawn (each URI is "").
+  Pictures(const ResultsDb& db, int width, int height, bool draw = true)
+      : db_(db), width_(width), height_(height), draw_(draw) {}
   int width() const { return width_; }  // of every picture but the filmstrips' (two thirds of it)
   int height() const { return height_; }
   // Each returns a PNG data URI, or "" when the cell has no geometry stored.
@@ -42,6 +44,7 @@ class Pictures {
   std::vector<DrawItem> with_meshes(const std::vector<DrawItem>& items) const;
   const ResultsDb& db_;
   int width_, height_;
+  bool draw_;
   std::deque<std::pair<std::string, TriangleMesh>> meshes_;  // references stay valid as it grows
   std::vector<TriangleMesh> owned_;  // boxes and markers made here
 };

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "geometry/errors.hpp"
+#include "geometry/input_files.hpp"
 
 namespace glab {
 
@@ -111,11 +112,7 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxBytes)
     throw InputError(path + ": the " + what + " file has " + std::to_string(bytes) + " bytes; rule: at most " +
                      std::to_string(kMaxBytes) + " (16 MiB)");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the " + what + " file (no such file or not readable)");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return *read_input_file(path, what, kMaxBytes);
 }
 
 bool looks_like_path(const std::string& s) {

@@ -245,10 +245,15 @@ int results_db(const std::uint8_t* data, std::size_t size) {
     (void)results.results_digest();
     results.export_csv(scratch() / "csv");
     (void)compare_results(results, results);
-    // Pictures 16 x 12: every mesh and keyframe is still decoded and drawn, at a size that lets the fuzzer run.
+    // Every mesh and keyframe is decoded and every picture framed. One input in 16 (by its bytes' FNV-1a hash, so
+    // that a crash reproduces from its file) is also drawn, at 16 x 12: drawing takes most of an input's time and
+    // meets only meshes the readers have already checked.
     ReportOptions small;
     small.snapshot_width = 16;
     small.snapshot_height = 12;
+    std::uint32_t hash = 2166136261u;
+    for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 16777619u;
+    small.draw = hash % 16 == 0;
     for (const std::string& name : results.experiments())
       write_report(results, name, scratch() / "report.html", small);
   } catch (const InputError&) {

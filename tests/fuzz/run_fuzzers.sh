@@ -5,18 +5,20 @@
 # sanitizer report, a leak, a hang past 20 s or 3 GB). A crash's input is copied to tests/fuzz/regressions/NAME/ (commit it, with the fix:
 # fuzz_regressions_test runs it from then on) and the script fails.
 #   usage: tests/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [SIMBODY_PREFIX]
+# FUZZ_TARGETS="mesh scene" runs only those targets (a nightly run can give each its own core).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$1
 seconds=$2
 prefix=${3:-/opt/gripperlab/simbody}
 targets=(mesh design task scene experiment grasp_record gripper results_db)
+if [[ -n ${FUZZ_TARGETS:-} ]]; then read -r -a targets <<<"$FUZZ_TARGETS"; fi
 
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize -DGRIPPERLAB_FUZZ=ON \
   -DGRIPPERLAB_SIMBODY_PREFIX="$prefix" >/dev/null
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target write_seed_corpus "${targets[@]/#/fuzz_}"
 corpus="$build/fuzz-corpus"
-rm -rf "$corpus" "$build/fuzz-work" "$build"/fuzz-artifacts
+for t in "${targets[@]}"; do rm -rf "${corpus:?}/$t" "$build/fuzz-work/$t" "$build/fuzz-artifacts/$t-"*; done
 mkdir -p "$build/fuzz-artifacts"
 "$build/tests/write_seed_corpus" "$corpus"
 

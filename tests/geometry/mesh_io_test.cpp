@@ -126,6 +126,41 @@ TEST(MeshIo, AMalformedPlyHeaderIsRefusedWithItsLine) {
   }
 }
 
+// The body is held to the header before assimp reads it: a list count of 3e18 in an ASCII face made assimp ask for
+// 3.3 GB (the mesh fuzzer's find, its regression file), and a binary list may not claim more bytes than remain.
+TEST(MeshIo, APlyBodyThatDoesNotHoldWhatItsHeaderSaysIsRefusedWithWhere) {
+  const auto dir = test::temp_dir();
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  write_text(dir / "good.ply", head + vertices + "3 0 1 2\n");
+  EXPECT_NO_THROW(load_mesh_file(dir / "good.ply"));
+  const std::pair<std::string, std::string> cases[] = {
+      {head + vertices + "3000000000000000000 0 1 2\n", ":13: PLY body: face 0: the list count '3000000000000000000'"},
+      {head + vertices + "4 0 1 2\n", ":13: PLY body: face 0 has 4 values where its properties take 5"},
+      {head + "0 0 0\n1 0 0\n", ":12: PLY body: the file ends at vertex 2 of 3"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nend_header\n", ":4: PLY header: element vertex has no property"},
+  };
+  for (const auto& [text, expected] : cases) {
+    write_text(dir / "bad.ply", text);
+    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    EXPECT_NE(e.find("bad.ply" + expected), std::string::npos) << e;
+  }
+  // Binary: one face whose int count says 2^30 indices, in a file of a few bytes.
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                       "property float y\nproperty float z\nelement face 1\nproperty list int int vertex_indices\n"
+                       "end_header\n";
+  const std::size_t body = binary.size();
+  binary += std::string(36, '\0');
+  binary += std::string("\0\0\0\x40", 4) + std::string(12, '\0');
+  write_text(dir / "bad.ply", binary);
+  const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+  EXPECT_NE(e.find("bad.ply:byte " + std::to_string(body + 36) + ": PLY body: face 0: a list of 1073741824 values "
+                   "where 12 bytes remain"),
+            std::string::npos)
+      << e;
+}
+
 TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
   const auto dir = test::temp_dir();
   write_text(dir / "empty.stl", "");

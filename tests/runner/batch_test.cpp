@@ -116,6 +116,20 @@ TEST(Batch, KeepsTheFirstGraspOfEachOutcomeAndTheReportDrawsIt) {
   EXPECT_NE(html.find("Outcomes of the simulated grasps"), std::string::npos);
   EXPECT_NE(html.find("x offset (mm)"), std::string::npos);  // the 1-D sweep's strip, not a 2-D map
   EXPECT_EQ(html.find("x offset (m)"), std::string::npos);
+  // Undrawn, the same report has the same sections and filmstrips, and no picture data.
+  few.draw = false;
+  write_report(db, "small", dir / "undrawn.html", few);
+  std::ifstream undrawn_in(dir / "undrawn.html");
+  const std::string undrawn(std::istreambuf_iterator<char>(undrawn_in), {});
+  EXPECT_EQ(undrawn.find("data:image/png"), std::string::npos);
+  EXPECT_NE(html.find("data:image/png"), std::string::npos);
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(undrawn, "<h2"), count(html, "<h2"));
+  EXPECT_EQ(count(undrawn, "<figure class=\"film\">"), count(html, "<figure class=\"film\">"));
 }
 
 TEST(Batch, ChangingOneDesignRerunsOnlyItsCells) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <nlohmann/json.hpp>
 
@@ -315,6 +316,46 @@ TEST(Cli, SweepClassifiesEveryOffsetGrasp) {
   const CommandResult bad = run_gripperlab("sweep --object cylinder --offset q:0:1:0.1");
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("unknown axis 'q'"), std::string::npos) << bad.err;
+}
+
+// Every file an experiment names (its own, the object's and the neighbour's meshes, the task, the scene, the
+// gripper file it points to, a design two designs share) is opened once in a run of four cells, two studies and a
+// slice: each is read when the experiment is loaded, and the keys and the cells use those bytes
+// (geometry/input_files.hpp).
+TEST(Cli, ARunOpensEachInputFileOnce) {
+  if (!have_strace()) GTEST_SKIP() << "strace is not installed";
+  const auto dir = test::temp_dir();
+  save_stl(make_box(Eigen::Vector3d(0.04, 0.04, 0.04)), dir / "object.stl");
+  save_stl(make_box(Eigen::Vector3d(0.03, 0.03, 0.03)), dir / "neighbour.stl");
+  std::ofstream(dir / "gripper.yaml") << "body:\n  - {box: [0.09, 0.06, 0.08], position: [0, 0, -0.04]}\n"
+                                         "max_stroke: 0.05\n";
+  std::ofstream(dir / "scene.yaml") << "table: {size: [0.5, 0.5, 0.02]}\ntarget: {pose: stable}\n"
+                                       "gripper: gripper.yaml\nneighbours:\n  - {object: neighbour.stl, pose: "
+                                       "{position: [0.15, 0.15, 0.015], rpy: [0, 0, 0]}}\n";
+  std::ofstream(dir / "task.yaml") << "approach: side\n";
+  std::ofstream(dir / "design.yaml") << "length: 0.1\n";
+  std::ofstream(dir / "e.yaml") << "name: opens\ngrasps: 2\nweights: S=1,A=1\n"
+                                   "objects: {cube: {object: object.stl, unit: m}}\n"
+                                   "tasks: {t: {task: task.yaml, scene: scene.yaml}}\n"
+                                   "designs: {d: {file: design.yaml}, d2: {file: design.yaml, set: {length: 0.08}}}\n"
+                                   "studies:\n  - {kind: evaluate}\n"
+                                   "  - {kind: slice, param: length, from: 0.06, to: 0.1, steps: 2}\n";
+  const auto trace = dir / "trace";
+  const CommandResult r = run_gripperlab(cat("run ", (dir / "e.yaml").string(), " --threads 1 --out ",
+                                             (dir / "out").string()),
+                                         strace(cat("-f -o ", trace.string(), " -e trace=open,openat")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("4 cells"), std::string::npos) << r.out;
+  std::map<std::string, int> opens;
+  std::ifstream in(trace);
+  for (std::string line; std::getline(in, line);)
+    for (const char* name : {"e.yaml", "object.stl", "neighbour.stl", "gripper.yaml", "scene.yaml", "task.yaml",
+                             "design.yaml"})
+      if (line.find("/" + std::string(name) + "\"") != std::string::npos && line.find("ENOENT") == std::string::npos)
+        ++opens[name];
+  for (const char* name : {"e.yaml", "object.stl", "neighbour.stl", "gripper.yaml", "scene.yaml", "task.yaml",
+                           "design.yaml"})
+    EXPECT_EQ(opens[name], 1) << name;
 }
 
 TEST(Cli, RunWritesTheDatabaseAndReportAndExportsThem) {

@@ -1,6 +1,6 @@
 // Every exit code of runner/exit_codes.hpp, each caused the way a user meets it, with its one line on stderr. The
-// I/O error and the failed cell are made by strace's fault injection (a full disk at a database write; a read error
-// on an input file once the cell reads it); those two skip without strace.
+// I/O error and the failed cell are made by strace's fault injection (a full disk at a database write; a thread the
+// cell cannot start); those two skip without strace.
 #include "runner/exit_codes.hpp"
 
 #include <gtest/gtest.h>
@@ -96,29 +96,30 @@ TEST(ExitCodes, ADiskFullAtADatabaseWriteIsAnIoErrorAndLosesNothing) {
   EXPECT_EQ(run_gripperlab(cat("export ", out.string(), " --digest")).out, expected);
 }
 
-// A cell that fails while it runs (its task file cannot be read any more): the batch goes on, prints the cell's
-// error, keeps what it made, and exits 3.
+// A cell that fails while it runs (no thread can be started for it, as at the system's thread limit): the batch goes
+// on, prints the cell's error, keeps what it made, and exits 3. Its input files were read before any cell ran
+// (geometry/input_files.hpp), so the failure is made at the threads the cell starts.
 TEST(ExitCodes, ACellThatFailsIsExitThreeAndTheBatchGoesOn) {
   if (!have_strace()) GTEST_SKIP() << "strace is not installed";
   const auto dir = test::temp_dir();
   const std::string exp = tiny_experiment(dir);
-  const std::string task = (dir / "t.yaml").string();
-  // The opens of the task file before any cell runs: those of a dry run, which checks the same inputs.
+  // The threads started before any cell runs: those of a dry run, which checks the same inputs.
   const auto trace = dir / "trace";
-  ASSERT_EQ(std::system(cat(strace(""), "-f -o ", trace.string(), " -e trace=openat -P ", task, " ", GRIPPERLAB_EXE,
-                            " run ", exp, " --dry-run >/dev/null 2>&1")
+  ASSERT_EQ(std::system(cat(strace(""), "-f -o ", trace.string(), " -e trace=clone,clone3 ", GRIPPERLAB_EXE, " run ",
+                            exp, " --dry-run >/dev/null 2>&1")
                             .c_str()),
             0);
   std::ifstream in(trace);
-  int opens = 0;
-  for (std::string line; std::getline(in, line);) opens += line.find("openat(") != std::string::npos;
-  ASSERT_GT(opens, 0);
-  const CommandResult r = run_gripperlab(cat("run ", exp, " --out ", (dir / "out").string()),
-                                         strace(cat("-f -o /dev/null -P ", task,
-                                                    " -e trace=openat -e inject=openat:error=EIO:when=", opens + 1, "+")));
+  int started = 0;
+  for (std::string line; std::getline(in, line);)
+    started += line.find("clone3(") != std::string::npos && line.find("resumed") == std::string::npos;
+  const CommandResult r = run_gripperlab(
+      cat("run ", exp, " --threads 2 --out ", (dir / "out").string()),
+      strace(cat("-f -o /dev/null -e trace=clone3 -e inject=clone3:error=EAGAIN:when=", started + 1, "+")));
   EXPECT_EQ(r.status, kExitCellFailed) << r.err;
-  EXPECT_NE(r.err.find("gripperlab: error: cell "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("t.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gripperlab: error: cell evaluate/cyl/side/flat: cannot start worker thread 2 of 2"),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.out.find("1 failed"), std::string::npos) << r.out;
 }
 
