@@ -370,4 +370,175 @@ double alignment_index(const std::vector<PoseModel>& models, double poses) {
   return sum / poses;
 }
 
+namespace {
+
+// A rotation's vector (axis times angle, rad), for offsets about a pose.
+Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+// Beyond this squared distance in kernel widths a neighbour weighs under 1e-11: left out.
+constexpr double kFarKernel2 = 50;
+
+// A local family's sums over its neighbours, each counted by its weight times its multiplicity.
+struct LocalSums {
+  double W = 0, after2 = 0, before2 = 0;
+  Eigen::Matrix<double, 6, 1> after = Eigen::Matrix<double, 6, 1>::Zero(), before = after;
+};
+
+// g = rho(W) a(W, Sa, Sb) and its derivatives by W, Sa and Sb.
+struct LocalTerm {
+  double g = 0, dW = 0, dSa = 0, dSb = 0;
+};
+
+LocalTerm local_term(double W, double Sa, double Sb, double min_members) {
+  LocalTerm t;
+  const double ramp = (W - min_members + 1) / 2;
+  if (!(ramp > 0) || !(W > 1) || !(Sb > 0)) return t;
+  const double rho = std::min(ramp, 1.0), drho = ramp < 1 ? 0.5 : 0.0;
+  Sa = std::max(Sa, 0.0);
+  const double R = std::sqrt(Sa * W / ((W - 1) * Sb));
+  if (!(R < 1)) return t;
+  t.g = rho * (1 - R);
+  t.dW = drho * (1 - R) - rho * R / 2 * (1 / W - 1 / (W - 1));
+  if (Sa > 0) t.dSa = -rho * R / (2 * Sa);
+  t.dSb = rho * R / (2 * Sb);
+  return t;
+}
+
+}  // namespace
+
+LocalAlignment::LocalAlignment(const std::vector<PoseModel>& families, const std::vector<Eigen::Isometry3d>& before,
+                               const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s)
+    : poses_(after.size()), min_members_(static_cast<double>(s.min_members)) {
+  GLAB_ASSERT(before.size() == after.size());
+  const std::size_t n = after.size();
+  // Each pose's freedom: its nearest family's (in kernel widths), whether or not it is a member. In a continuum of end
+  // poses (a cap turning on a flat face) most poses belong to no family fully, and the families come and go; their
+  // freedom is the same everywhere along it.
+  std::vector<const PoseModel*> family(n, nullptr);
+  for (std::size_t i = 0; i < n; ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const PoseModel& m : families)
+      if (const double d2 = tolerance_distance2(m, after[i], s); d2 < nearest) {
+        nearest = d2;
+        family[i] = &m;
+      }
+  }
+  const std::size_t every = std::max<std::size_t>(1, (n + s.max_centres - 1) / std::max<std::size_t>(s.max_centres, 1));
+  for (std::size_t i = 0; i < n; i += every) centres_.push_back(i);
+  first_.assign(centres_.size() + 1, 0);
+  for (std::size_t c = 0; c < centres_.size(); ++c) {
+    const std::size_t i = centres_[c];
+    first_[c] = neighbours_.size();
+    const Eigen::Isometry3d& Xi = after[i];
+    const bool turns = family[i] && family[i]->free_turn;
+    // A turning family's frame: its axis through pose i, and two directions across it.
+    const Eigen::Vector3d axis_O = turns ? family[i]->axis_O : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d a_G = (Xi.linear() * axis_O).normalized();
+    const Eigen::Vector3d e1 = a_G.unitOrthogonal(), e2 = a_G.cross(e1);
+    // Offsets of pose X from pose i: position (m) and angle (rad) vectors, and the kernel's squared distance.
+    const double pt2 = s.position_tolerance * s.position_tolerance;
+    const auto offsets = [&](const Eigen::Isometry3d& X, std::array<double, 6>& out, bool near_only) {
+      const Eigen::Vector3d d = X.translation() - Xi.translation();
+      out.fill(0);
+      double p2 = 0, a2 = 0;
+      if (near_only && (turns ? d.squaredNorm() - std::pow(d.dot(a_G), 2) : d.squaredNorm()) > kFarKernel2 * pt2)
+        return kFarKernel2 + 1;  // too far in position alone
+      if (turns) {
+        const Eigen::Vector3d u = X.linear() * axis_O;
+        const Eigen::Vector3d across(0, u.dot(e1), u.dot(e2));
+        const double angle = std::acos(std::clamp(u.dot(a_G), -1.0, 1.0));
+        const double len = across.norm();
+        const Eigen::Vector3d v = len > 0 ? Eigen::Vector3d(angle * across / len) : Eigen::Vector3d::Zero();
+        out = {d.dot(e1) / s.position_scale, d.dot(e2) / s.position_scale, v.y() / s.angle_scale,
+               v.z() / s.angle_scale, 0, 0};
+        p2 = std::pow(d.dot(e1), 2) + std::pow(d.dot(e2), 2);
+        a2 = angle * angle;
+      } else {
+        const Eigen::Vector3d w = rotation_vector(X.linear() * Xi.linear().transpose());
+        for (int axis = 0; axis < 3; ++axis) {
+          out[static_cast<std::size_t>(axis)] = d[axis] / s.position_scale;
+          out[static_cast<std::size_t>(axis) + 3] = w[axis] / s.angle_scale;
+        }
+        p2 = d.squaredNorm();
+        a2 = w.squaredNorm();
+      }
+      return p2 / pt2 + a2 / (s.angle_tolerance * s.angle_tolerance);
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+      Neighbour nb;
+      nb.k = k;
+      const double d2 = offsets(after[k], nb.after, true);
+      if (d2 > kFarKernel2) continue;
+      nb.w = std::exp(log_kernel(d2));
+      offsets(before[k], nb.before, false);
+      neighbours_.push_back(nb);
+    }
+  }
+  first_[centres_.size()] = neighbours_.size();
+}
+
+LocalAlignment::Estimate LocalAlignment::operator()(const std::vector<double>& multiplicity) const {
+  const std::size_t n = poses();
+  GLAB_ASSERT(multiplicity.size() == n);
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  const auto vec = [](const std::array<double, 6>& a) { return Eigen::Map<const Vec6>(a.data()); };
+  // A = sum_c m_c g_c / N over the centres c, N = sum_c m_c; dA/dm_k = ([k a centre] (g_k - A) + sum_c m_c
+  // dg_c/dm_k) / N, each g_c's derivatives through its W, Sa and Sb.
+  double total = 0;
+  for (std::size_t i : centres_) total += multiplicity[i];
+  Estimate e;
+  if (!(total > 0)) return e;
+  std::vector<double> g(n, 0.0), influence(n, 0.0);
+  std::vector<char> centre(n, 0);
+  for (std::size_t c = 0; c < centres_.size(); ++c) {
+    const std::size_t i = centres_[c];
+    centre[i] = 1;
+    if (multiplicity[i] == 0) continue;
+    LocalSums sum;
+    for (std::size_t at = first_[c]; at < first_[c + 1]; ++at) {
+      const Neighbour& nb = neighbours_[at];
+      // The centre counts once in its own family, however often a resample drew it: its copies lie exactly on it, and
+      // as neighbours they would make a family of one pose with no scatter.
+      const double w = nb.k == i ? nb.w : nb.w * multiplicity[nb.k];
+      if (w == 0) continue;
+      sum.W += w;
+      sum.after += w * vec(nb.after);
+      sum.before += w * vec(nb.before);
+      sum.after2 += w * vec(nb.after).squaredNorm();
+      sum.before2 += w * vec(nb.before).squaredNorm();
+    }
+    if (!(sum.W > 0)) continue;
+    const Vec6 M = sum.after / sum.W, Mb = sum.before / sum.W;
+    const double Sa = sum.after2 - sum.W * M.squaredNorm();
+    const double Sb = sum.before2 - 2 * M.dot(sum.before) + sum.W * M.squaredNorm();
+    const LocalTerm t = local_term(sum.W, Sa, Sb, min_members_);
+    g[i] = t.g;
+    e.alignment += multiplicity[i] * t.g;
+    if (t.g == 0 && t.dW == 0) continue;
+    for (std::size_t at = first_[c]; at < first_[c + 1]; ++at) {
+      const Neighbour& nb = neighbours_[at];
+      if (multiplicity[nb.k] == 0 || nb.k == i) continue;
+      const Vec6 da = vec(nb.after) - M;
+      const double dSa = da.squaredNorm();
+      const double dSb = (vec(nb.before) - M).squaredNorm() + 2 * (M - Mb).dot(da);
+      influence[nb.k] += multiplicity[i] * nb.w * (t.dW + t.dSa * dSa + t.dSb * dSb);
+    }
+  }
+  e.alignment /= total;
+  double mean = 0, var = 0;
+  double counted = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    influence[k] = ((centre[k] ? g[k] - e.alignment : 0.0) + influence[k]) / total;
+    counted += multiplicity[k];
+  }
+  for (std::size_t k = 0; k < n; ++k) mean += multiplicity[k] * influence[k] / counted;
+  for (std::size_t k = 0; k < n; ++k)
+    if (multiplicity[k] != 0) var += multiplicity[k] * std::pow(influence[k] - mean, 2);
+  e.standard_error = std::sqrt(var);
+  return e;
+}
+
 }  // namespace glab

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -33,6 +34,9 @@ struct AlignmentSettings {
   int ransac_pairs = 400;                        // candidate pairs per seed
   int fit_iterations = 20;                       // mean-shift steps from the seeds
   int refit_iterations = 5;                      // mean-shift steps of a bootstrap resample, from the fitted modes
+  // LocalAlignment's centres: every pose up to this many, else every k-th (k = ceil(poses / max_centres)), so that
+  // its cost and memory grow as poses x max_centres, not poses squared.
+  std::size_t max_centres = 400;
   std::uint64_t seed = 1;
   // The user's desired pose (object in the gripper frame) and the axis, in the gripper frame, about which the
   // object may turn in it (zero: no freedom). It is then the only family, and stays where it is.
@@ -75,5 +79,43 @@ PoseFit refit_pose_models(const std::vector<PoseModel>& fitted, const std::vecto
 
 // A = sum_j n_j a_j / poses.
 double alignment_index(const std::vector<PoseModel>& models, double poses);
+
+// A as the mean of every pose's local alignment, the index the quality indices report (docs/indices.md, "Local
+// families"). Each pose i has a family of its own: the poses near it, each weighted by the kernel (position_tolerance,
+// angle_tolerance) at its offset from pose i, with the freedom of the fitted family pose i is a member of (a turn
+// about that family's axis), or none when it is in no family. a_i = max(0, 1 - rms_after / rms_before), both about
+// the neighbours' weighted mean after the grasp (rms_after with W_i - 1 degrees of freedom, W_i the summed weight),
+// and pose i counts rho_i a_i, rho_i = clamp((W_i - min_members + 1) / 2, 0, 1): a pose with fewer neighbours than a
+// family needs counts as unaligned, smoothly. A averages over every pose, or every k-th of many (max_centres); each
+// centre's neighbours are all the poses. Every weight, mean and scatter is a smooth function of the poses, so A
+// does not jump when the fitted families split, merge or swap their order: only the freedom of the poses that change
+// family changes, one pose at a time.
+class LocalAlignment {
+ public:
+  // `families` as find_pose_models fitted them to `after`; their members give each pose its freedom.
+  LocalAlignment(const std::vector<PoseModel>& families, const std::vector<Eigen::Isometry3d>& before,
+                 const std::vector<Eigen::Isometry3d>& after, const AlignmentSettings& s);
+  struct Estimate {
+    double alignment = 0;
+    double standard_error = 0;  // the infinitesimal jackknife's, each pose's freedom and kernel weights held
+  };
+  // With pose i counted multiplicity[i] times (a bootstrap resample; all 1 for the sample itself).
+  Estimate operator()(const std::vector<double>& multiplicity) const;
+  std::size_t poses() const { return poses_; }
+
+ private:
+  // A neighbour k of pose i: its kernel weight, and its offsets from pose i in the frame of pose i's freedom, in
+  // units of position_scale and angle_scale: after the grasp and before it (6 each; a turning family uses 4).
+  struct Neighbour {
+    std::size_t k = 0;
+    double w = 0;
+    std::array<double, 6> after{}, before{};
+  };
+  std::vector<std::size_t> centres_;  // the poses whose local alignments A averages
+  std::vector<std::size_t> first_;    // centre c's neighbours are neighbours_[first_[c], first_[c + 1])
+  std::vector<Neighbour> neighbours_;
+  std::size_t poses_ = 0;
+  double min_members_ = 3;
+};
 
 }  // namespace glab

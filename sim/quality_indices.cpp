@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "geometry/errors.hpp"
@@ -10,6 +11,8 @@
 
 namespace glab {
 namespace {
+
+constexpr double kZ95 = 1.959963984540054;  // the standard normal's 97.5 % quantile
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
@@ -20,11 +23,12 @@ double percentile(std::vector<double> v, double q) {
   return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-// A and its interval, the studentised bootstrap (bootstrap-t). Each resample's families are refitted (mean shift from
-// the fitted modes, then the memberships), so that the interval holds the variance of the families' fit too, and each
-// resample's A is divided by its own infinitesimal-jackknife error; the quantiles of that ratio, times the sample's
-// error, bound A. The percentile interval of a ratio of scatters is too narrow at a few hundred poses
-// (docs/indices.md, "Coverage"). Draws the resamples from `rng`.
+// A and its interval, the studentised bootstrap (bootstrap-t): each resample's A is divided by its own
+// infinitesimal-jackknife error, and the quantiles of that ratio, times the sample's error, bound A. The percentile
+// interval of a ratio of scatters is too narrow at a few hundred poses (docs/indices.md, "Coverage"). A is the mean
+// of the poses' local alignments (LocalAlignment), each pose's freedom taken from the families fitted to the sample;
+// with a desired pose it is that one family's (refitted in each resample: its memberships). Draws the resamples
+// from `rng`.
 void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
   std::vector<Eigen::Isometry3d> before, after;
   for (const auto& r : in.grasps)
@@ -37,8 +41,18 @@ void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
   const std::size_t n = before.size();
   x.A.n = n;
   if (n == 0) return;
-  x.A.value = fitted.alignment;
-  // The resamples are drawn in order from one generator, a few per thread at a time, and refitted on any thread,
+  const bool desired = in.alignment.desired_X_GO.has_value();
+  std::optional<LocalAlignment> local;
+  if (!desired) local.emplace(fitted.models, before, after, in.alignment);
+  const auto estimate = [&](const std::vector<double>& multiplicity) {
+    if (local) return (*local)(multiplicity);
+    const PoseFit refitted = refit_pose_models(fitted.models, before, after, multiplicity, in.alignment);
+    return LocalAlignment::Estimate{refitted.alignment, refitted.standard_error};
+  };
+  const LocalAlignment::Estimate sample =
+      local ? (*local)(std::vector<double>(n, 1.0)) : LocalAlignment::Estimate{fitted.alignment, fitted.standard_error};
+  x.A.value = sample.alignment;
+  // The resamples are drawn in order from one generator, a few per thread at a time, and estimated on any thread,
   // each into its own slot, so the interval does not depend on the thread count.
   const std::size_t resamples = static_cast<std::size_t>(std::max(in.bootstrap, 0));
   const std::size_t batch = 4 * static_cast<std::size_t>(std::max(in.threads, 1));
@@ -51,9 +65,9 @@ void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
       for (std::size_t k = 0; k < n; ++k) multiplicity[b][rng.next() % n] += 1;
     }
     parallel_for(count, in.threads, [&](std::size_t b) {
-      const PoseFit refitted = refit_pose_models(fitted.models, before, after, multiplicity[b], in.alignment);
-      values[first + b] = refitted.alignment;
-      errors[first + b] = refitted.standard_error;
+      const LocalAlignment::Estimate e = estimate(multiplicity[b]);
+      values[first + b] = e.alignment;
+      errors[first + b] = e.standard_error;
     });
   }
   std::vector<double> pivots;
@@ -61,7 +75,7 @@ void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
     if (errors[b] > 0) pivots.push_back((values[b] - x.A.value) / errors[b]);
   // A resample without an error (no family, or every family's a_j clamped at 0) has no pivot. When more than the
   // tail a bound reads from lack one, or the sample has none, the pivots would mislead: the percentiles then.
-  const double error = fitted.standard_error;
+  const double error = sample.standard_error;
   const bool studentised = error > 0 && !values.empty() && 40 * pivots.size() >= 39 * values.size();
   const double low = studentised ? x.A.value - error * percentile(pivots, 0.975) : percentile(values, 0.025);
   const double high = studentised ? x.A.value - error * percentile(pivots, 0.025) : percentile(values, 0.975);
@@ -76,7 +90,7 @@ Interval wilson_interval(std::size_t k, std::size_t n) {
   r.n = n;
   if (n == 0) return r;
   GLAB_ASSERT(k <= n);
-  const double z = 1.959963984540054, nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
+  const double z = kZ95, nn = static_cast<double>(n), p = static_cast<double>(k) / nn;
   const double denom = 1 + z * z / nn;
   const double centre = (p + z * z / (2 * nn)) / denom;
   const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / denom;

@@ -8,11 +8,12 @@
 // - W = mean over successes of min(1, epsilon / mu): the worst-direction wrench a grasp resists, as a fraction of
 //   mu, the tangential push one unit-normal contact can resist. For a parallel-jaw grasp epsilon <= mu, so W is in
 //   [0, 1]; 1 means no direction is weaker than friction itself.
-// - A (eqs. 9-10): the share of the object's pose scatter that the grasp removed, over the pose families the
-//   grasps that ended in success or interference end in (sim/pose_models.hpp: a soft mixture, continuous in the
-//   poses). With a desired pose, the only family is that pose with its axis (the user's "stable pose").
+// - A (eqs. 9-10): the share of the object's pose scatter that the grasp removed, over the grasps that ended in
+//   success or interference: the mean of each end pose's local alignment, its neighbours its family, with the
+//   freedom of the pose family it belongs to (sim/pose_models.hpp: LocalAlignment, smooth in the poses). With a
+//   desired pose, the only family is that pose with its axis (the user's "stable pose").
 // - Intervals: Wilson score intervals for S, R and C; percentile bootstrap (seeded) for W; studentised bootstrap for
-//   A, its families refitted in every resample, so that its interval holds the variance of the families' fit as well.
+//   A, each resample's local families re-weighted by its multiplicities.
 // - Q = (prod q_i^w_i)^(1 / sum w_i) over the indices with w_i > 0; 0 when any of them is 0.
 #pragma once
 

@@ -41,6 +41,7 @@ gripperlab_test(geometry_tests
   geometry/signed_distance_test.cpp
   geometry/molded_finger_test.cpp
   geometry/output_file_test.cpp
+  geometry/input_files_test.cpp
   geometry/detail/polygon_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS sim)
@@ -114,6 +115,8 @@ gripperlab_test(runner_process_tests LABEL process
   runner/commands/optimize_command_test.cpp
   runner/results_scale_test.cpp)
 add_dependencies(runner_process_tests gripperlab)
+# A along a real slice (Fig. 15c at n = 500), simulated whole. Label `statistics`, with the intervals' coverage.
+gripperlab_test(sim_slice_tests LABEL statistics sim/pose_models_slice_test.cpp)
 
 # Fuzzing: the targets (tests/fuzz/fuzz_targets.hpp) in a library; the suite runs each over its seeds and the inputs
 # that once crashed it, and with GRIPPERLAB_FUZZ each gets a libFuzzer program, fuzz_NAME (tests/fuzz/run_fuzzers.sh).

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "pose_family_mixtures.hpp"
 
 namespace glab {
@@ -119,6 +122,122 @@ TEST(PoseModels, StandardErrorAgreesWithTheJackknife) {
     EXPECT_GT(error, 0);
     EXPECT_NEAR(error / jackknife, 1.0, 0.05) << families.size() << " families, share " << families[0].share
                                              << ": jackknife " << jackknife << ", infinitesimal " << error;
+  }
+}
+
+// The local alignment, the index itself (LocalAlignment).
+double local_alignment_of(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after) {
+  const AlignmentSettings s;
+  const LocalAlignment local(find_pose_models(before, after, s).models, before, after, s);
+  return local(std::vector<double>(after.size(), 1.0)).alignment;
+}
+
+// Tight families a few kernel widths apart: each pose's neighbours are its family's, so the mean of the local
+// alignments is the mixture's alignment.
+TEST(LocalAlignment, KnownMixturesGiveTheirKnownAlignment) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
+    const Mixture m(families, 3000, 11);
+    EXPECT_NEAR(local_alignment_of(m.before, m.after), m.true_alignment(), 0.03)
+        << families.size() << " families, share " << families[0].share;
+  }
+}
+
+TEST(LocalAlignment, PosesMoved0p1MillimetreAnd0p1DegreeMoveALessThan0p02) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter(), ambiguous()})
+    for (std::uint64_t seed : {1u, 2u}) {
+      const Mixture m(families, 300, seed);
+      const double A = local_alignment_of(m.before, m.after);
+      for (std::uint64_t nudge = 0; nudge < 5; ++nudge) {
+        GraspRng rng(seed, nudge);
+        std::vector<Eigen::Isometry3d> before, after;
+        for (std::size_t i = 0; i < m.after.size(); ++i) {
+          before.push_back(nudged(m.before[i], rng));
+          after.push_back(nudged(m.after[i], rng));
+        }
+        EXPECT_LT(std::abs(local_alignment_of(before, after) - A), 0.02)
+            << families.size() << " families, share " << families[0].share << ", seed " << seed;
+      }
+    }
+}
+
+// Two families drawn apart from one place to 5 mm, the same draws at every separation: the fitted families go from
+// one to two on the way (a hard switch), and A moves by little at each 0.25 mm step.
+TEST(LocalAlignment, FamiliesThatSplitDoNotMakeAJump) {
+  Family a, b;
+  a.share = b.share = 0.5;
+  a.after_mm = b.after_mm = 0.5;
+  a.after_deg = b.after_deg = 0.8;
+  const Mixture m({a, b}, 300, 21);
+  std::set<std::size_t> counts;
+  double previous = -1, largest = 0;
+  for (double mm = 0; mm <= 5.0 + 1e-9; mm += 0.25) {
+    std::vector<Eigen::Isometry3d> after = m.after, before = m.before;
+    for (std::size_t i = 0; i < after.size(); ++i)
+      if (m.family_of[i] == 1) {
+        after[i].translation().x() += mm * 1e-3;
+        before[i].translation().x() += mm * 1e-3;
+      }
+    counts.insert(find_pose_models(before, after, AlignmentSettings{}).models.size());
+    const double A = local_alignment_of(before, after);
+    if (previous >= 0) largest = std::max(largest, std::abs(A - previous));
+    previous = A;
+  }
+  EXPECT_GE(counts.size(), 2u) << "the fitted family count never changed: the test crosses no switch";
+  EXPECT_LT(largest, 0.02);  // the families' own A (alignment_index) steps 0.051 where the count changes
+}
+
+// A resample may draw a pose several times; its copies lie exactly on it and would make a family of their own with
+// no scatter after the grasp (a = 1). The centre counts once in its own family: poses 50 mm apart, each moved 3 mm by
+// the grasp, have no neighbours, and one drawn five times is still no family.
+TEST(LocalAlignment, APoseDrawnOftenIsNoFamilyOfItsCopies) {
+  std::vector<Eigen::Isometry3d> before, after;
+  for (int i = 0; i < 20; ++i) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(0.05 * i, 0, 0);
+    after.push_back(X);
+    X.translation().y() += 3e-3;
+    before.push_back(X);
+  }
+  const AlignmentSettings s;
+  const LocalAlignment local(find_pose_models(before, after, s).models, before, after, s);
+  std::vector<double> multiplicity(20, 1.0);
+  EXPECT_EQ(local(multiplicity).alignment, 0.0);
+  multiplicity[3] = 5;
+  EXPECT_EQ(local(multiplicity).alignment, 0.0);
+  // Five distinct poses there, each 0.1 mm from the next, are a family, and the grasp aligned them.
+  for (int k = 1; k < 5; ++k) {
+    Eigen::Isometry3d X = after[3];
+    X.translation().z() += 1e-4 * k;
+    after.push_back(X);
+    X.translation().y() += 3e-3 + 1e-4 * k;
+    before.push_back(X);
+  }
+  const LocalAlignment five(find_pose_models(before, after, s).models, before, after, s);
+  EXPECT_GT(five(std::vector<double>(24, 1.0)).alignment, 4.0 / 24);
+}
+
+// The infinitesimal jackknife's error agrees with the jackknife's (each pose left out in turn).
+TEST(LocalAlignment, StandardErrorAgreesWithTheJackknife) {
+  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
+    const std::size_t n = 120;
+    const Mixture m(families, n, 13);
+    const AlignmentSettings s;
+    const LocalAlignment local(find_pose_models(m.before, m.after, s).models, m.before, m.after, s);
+    const double error = local(std::vector<double>(n, 1.0)).standard_error;
+    std::vector<double> left_out;
+    double mean = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<double> multiplicity(n, 1.0);
+      multiplicity[i] = 0;
+      left_out.push_back(local(multiplicity).alignment);
+      mean += left_out.back() / static_cast<double>(n);
+    }
+    double sum2 = 0;
+    for (double a : left_out) sum2 += (a - mean) * (a - mean);
+    const double jackknife = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n) * sum2);
+    EXPECT_GT(error, 0);
+    EXPECT_NEAR(error / jackknife, 1.0, 0.1) << families.size() << " families, share " << families[0].share
+                                            << ": jackknife " << jackknife << ", infinitesimal " << error;
   }
 }
 
