@@ -350,9 +350,12 @@ TEST(Cli, ARunOpensEachInputFileOnce) {
   std::ifstream in(trace);
   for (std::string line; std::getline(in, line);)
     for (const char* name : {"e.yaml", "object.stl", "neighbour.stl", "gripper.yaml", "scene.yaml", "task.yaml",
-                             "design.yaml"})
-      if (line.find("/" + std::string(name) + "\"") != std::string::npos && line.find("ENOENT") == std::string::npos)
-        ++opens[name];
+                             "design.yaml"}) {
+      std::string quoted = "/";  // the path's last part, as strace quotes it
+      quoted += name;
+      quoted += '"';
+      if (line.find(quoted) != std::string::npos && line.find("ENOENT") == std::string::npos) ++opens[name];
+    }
   for (const char* name : {"e.yaml", "object.stl", "neighbour.stl", "gripper.yaml", "scene.yaml", "task.yaml",
                            "design.yaml"})
     EXPECT_EQ(opens[name], 1) << name;
