@@ -19,6 +19,13 @@ double alignment_of(const std::vector<Eigen::Isometry3d>& before, const std::vec
   return find_pose_models(before, after, AlignmentSettings{}).alignment;
 }
 
+// The local alignment, the index itself (LocalAlignment).
+double local_alignment_of(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after) {
+  const AlignmentSettings s;
+  const LocalAlignment local(find_pose_models(before, after, s).models, before, after, s);
+  return local(std::vector<double>(after.size(), 1.0)).alignment;
+}
+
 // Each pose moved 0.1 mm in a random direction and turned 0.1 deg about a random axis.
 Eigen::Isometry3d nudged(const Eigen::Isometry3d& X, GraspRng& rng) {
   const Eigen::Vector3d d = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
@@ -52,22 +59,30 @@ std::vector<Family> ambiguous() {
   return {a, b};
 }
 
-TEST(PoseModels, PosesMoved0p1MillimetreAnd0p1DegreeMoveALessThan0p02) {
+// The largest change of `alignment` when every pose of 300 from each mixture (seeds 1 to `seeds`) is moved 0.1 mm and
+// turned 0.1 deg, `nudges` times.
+template <class Alignment>
+double largest_change_under_nudges(Alignment alignment, std::uint64_t seeds, std::uint64_t nudges) {
+  double largest = 0;
   for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter(), ambiguous()})
-    for (std::uint64_t seed : {1u, 2u, 3u}) {
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       const Mixture m(families, 300, seed);
-      const double A = alignment_of(m.before, m.after);
-      for (std::uint64_t nudge = 0; nudge < 10; ++nudge) {
+      const double A = alignment(m.before, m.after);
+      for (std::uint64_t nudge = 0; nudge < nudges; ++nudge) {
         GraspRng rng(seed, nudge);
         std::vector<Eigen::Isometry3d> before, after;
         for (std::size_t i = 0; i < m.after.size(); ++i) {
           before.push_back(nudged(m.before[i], rng));
           after.push_back(nudged(m.after[i], rng));
         }
-        EXPECT_LT(std::abs(alignment_of(before, after) - A), 0.02)
-            << families.size() << " families, share " << families[0].share << ", seed " << seed << ", nudge " << nudge;
+        largest = std::max(largest, std::abs(alignment(before, after) - A));
       }
     }
+  return largest;
+}
+
+TEST(PoseModels, PosesMoved0p1MillimetreAnd0p1DegreeMoveALessThan0p02) {
+  EXPECT_LT(largest_change_under_nudges(alignment_of, 3, 10), 0.02);
 }
 
 // A bootstrap resample counted once each is the sample itself: the refit stays at the fit.
@@ -125,12 +140,6 @@ TEST(PoseModels, StandardErrorAgreesWithTheJackknife) {
   }
 }
 
-// The local alignment, the index itself (LocalAlignment).
-double local_alignment_of(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after) {
-  const AlignmentSettings s;
-  const LocalAlignment local(find_pose_models(before, after, s).models, before, after, s);
-  return local(std::vector<double>(after.size(), 1.0)).alignment;
-}
 
 // Tight families a few kernel widths apart: each pose's neighbours are its family's, so the mean of the local
 // alignments is the mixture's alignment.
@@ -143,21 +152,7 @@ TEST(LocalAlignment, KnownMixturesGiveTheirKnownAlignment) {
 }
 
 TEST(LocalAlignment, PosesMoved0p1MillimetreAnd0p1DegreeMoveALessThan0p02) {
-  for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter(), ambiguous()})
-    for (std::uint64_t seed : {1u, 2u}) {
-      const Mixture m(families, 300, seed);
-      const double A = local_alignment_of(m.before, m.after);
-      for (std::uint64_t nudge = 0; nudge < 5; ++nudge) {
-        GraspRng rng(seed, nudge);
-        std::vector<Eigen::Isometry3d> before, after;
-        for (std::size_t i = 0; i < m.after.size(); ++i) {
-          before.push_back(nudged(m.before[i], rng));
-          after.push_back(nudged(m.after[i], rng));
-        }
-        EXPECT_LT(std::abs(local_alignment_of(before, after) - A), 0.02)
-            << families.size() << " families, share " << families[0].share << ", seed " << seed;
-      }
-    }
+  EXPECT_LT(largest_change_under_nudges(local_alignment_of, 2, 5), 0.02);
 }
 
 // Two families drawn apart from one place to 5 mm, the same draws at every separation: the fitted families go from
