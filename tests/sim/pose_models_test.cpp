@@ -114,6 +114,22 @@ TEST(PoseModels, MembershipsSumToAtMostThePoses) {
   EXPECT_GT(total, 0.8 * 300);  // 90 % of the poses are in the two families
 }
 
+// The leave-one-out jackknife's error of `alignment` (of the poses' multiplicities), each of n poses left out in turn.
+template <class Alignment>
+double jackknife_error(std::size_t n, Alignment alignment) {
+  std::vector<double> left_out;
+  double mean = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> multiplicity(n, 1.0);
+    multiplicity[i] = 0;
+    left_out.push_back(alignment(multiplicity));
+    mean += left_out.back() / static_cast<double>(n);
+  }
+  double sum2 = 0;
+  for (double a : left_out) sum2 += (a - mean) * (a - mean);
+  return std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n) * sum2);
+}
+
 // A's infinitesimal-jackknife error agrees with the jackknife's, which refits the families with each pose left out
 // in turn (centres and memberships free): the two estimate one spread, and differ by O(1/n) where A is smooth.
 TEST(PoseModels, StandardErrorAgreesWithTheJackknife) {
@@ -123,17 +139,9 @@ TEST(PoseModels, StandardErrorAgreesWithTheJackknife) {
     const AlignmentSettings s;
     const PoseFit fitted = find_pose_models(m.before, m.after, s);
     const double error = fitted.standard_error;
-    std::vector<double> left_out;
-    double mean = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      std::vector<double> multiplicity(n, 1.0);
-      multiplicity[i] = 0;
-      left_out.push_back(refit_pose_models(fitted.models, m.before, m.after, multiplicity, s).alignment);
-      mean += left_out.back() / static_cast<double>(n);
-    }
-    double sum2 = 0;
-    for (double a : left_out) sum2 += (a - mean) * (a - mean);
-    const double jackknife = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n) * sum2);
+    const double jackknife = jackknife_error(n, [&](const std::vector<double>& multiplicity) {
+      return refit_pose_models(fitted.models, m.before, m.after, multiplicity, s).alignment;
+    });
     EXPECT_GT(error, 0);
     EXPECT_NEAR(error / jackknife, 1.0, 0.05) << families.size() << " families, share " << families[0].share
                                              << ": jackknife " << jackknife << ", infinitesimal " << error;
@@ -219,17 +227,8 @@ TEST(LocalAlignment, StandardErrorAgreesWithTheJackknife) {
     const AlignmentSettings s;
     const LocalAlignment local(find_pose_models(m.before, m.after, s).models, m.before, m.after, s);
     const double error = local(std::vector<double>(n, 1.0)).standard_error;
-    std::vector<double> left_out;
-    double mean = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      std::vector<double> multiplicity(n, 1.0);
-      multiplicity[i] = 0;
-      left_out.push_back(local(multiplicity).alignment);
-      mean += left_out.back() / static_cast<double>(n);
-    }
-    double sum2 = 0;
-    for (double a : left_out) sum2 += (a - mean) * (a - mean);
-    const double jackknife = std::sqrt(static_cast<double>(n - 1) / static_cast<double>(n) * sum2);
+    const double jackknife =
+        jackknife_error(n, [&](const std::vector<double>& multiplicity) { return local(multiplicity).alignment; });
     EXPECT_GT(error, 0);
     EXPECT_NEAR(error / jackknife, 1.0, 0.1) << families.size() << " families, share " << families[0].share
                                             << ": jackknife " << jackknife << ", infinitesimal " << error;
