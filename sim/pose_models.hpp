@@ -12,9 +12,11 @@
 // - a family whose memberships sum below min_members goes.
 // A family's alignment is the share of its members' scatter the grasp removed, a_j = max(0, 1 - rms_after /
 // rms_before), each pose weighted by its membership, distances taken to the family in units of position_scale and
-// angle_scale; A = sum_j n_j a_j / N, n_j the family's summed membership. The modes and memberships are smooth in
-// the poses, so A does not jump when a pose moves a little; two families nearer than about two widths are one at
-// this scale. docs/indices.md gives the reasons, and why 2 mm and 4 deg.
+// angle_scale; the families' A = sum_j n_j a_j / N, n_j the family's summed membership (alignment_index: the index
+// with a desired pose). Two families nearer than about two widths are one at this scale. The index itself is
+// LocalAlignment's (below): the families give each pose its freedom, and A is the mean of the poses' local
+// alignments, which does not jump when families split or merge. docs/indices.md gives the reasons, and why 2 mm and
+// 4 deg.
 #pragma once
 
 #include <Eigen/Geometry>
