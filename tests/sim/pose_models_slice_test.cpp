@@ -2,7 +2,7 @@
 // the standard finger's length from the side, 110-190 mm at n = 500, where the families' own A had disjoint
 // neighbours while S stayed put (docs/indices.md, "Local families"). Neighbouring points may have disjoint A
 // intervals only where their S intervals are disjoint too. Label `statistics`: 4,500 simulated grasps (about two
-// minutes on 2 cores in Release).
+// minutes on 2 cores in Release: 166 s measured).
 #include <gtest/gtest.h>
 
 #include <algorithm>
