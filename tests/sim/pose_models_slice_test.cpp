@@ -1,8 +1,8 @@
 // A along a real landscape slice (sim/pose_models.hpp, LocalAlignment, through a whole run): the paper's Fig. 15c,
 // the standard finger's length from the side, 110-190 mm at n = 500, where the families' own A had disjoint
-// neighbours while S stayed put (docs/indices.md, "Local families"). Neighbouring points may have disjoint A
-// intervals only where their S intervals are disjoint too. Label `statistics`: 4,500 simulated grasps (about two
-// minutes on 2 cores in Release: 166 s measured).
+// neighbours while S stayed put (docs/indices.md, "the local family"). Neighbouring points may have disjoint A
+// intervals only where their S intervals are disjoint too. Label `statistics`: 4,500 simulated grasps, a few
+// minutes on 2 cores in Release.
 #include <gtest/gtest.h>
 
 #include <algorithm>
