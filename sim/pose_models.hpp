@@ -82,7 +82,7 @@ PoseFit refit_pose_models(const std::vector<PoseModel>& fitted, const std::vecto
 // A = sum_j n_j a_j / poses.
 double alignment_index(const std::vector<PoseModel>& models, double poses);
 
-// A as the mean of every pose's local alignment, the index the quality indices report (docs/indices.md, "Local
+// A as the mean of every pose's local alignment, the index the quality indices report (docs/indices.md, "the local
 // families"). Each pose i has a family of its own: the poses near it, each weighted by the kernel (position_tolerance,
 // angle_tolerance) at its offset from pose i, with the freedom of the fitted family pose i is a member of (a turn
 // about that family's axis), or none when it is in no family. a_i = max(0, 1 - rms_after / rms_before), both about
