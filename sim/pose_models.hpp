@@ -86,12 +86,13 @@ double alignment_index(const std::vector<PoseModel>& models, double poses);
 // family"). Each pose i has a family of its own: the poses near it, each weighted by the kernel (position_tolerance,
 // angle_tolerance) at its offset from pose i, with the freedom of the fitted family nearest pose i in kernel widths
 // (a turn about that family's axis, or none for a pose family), or none when no family was fitted.
-// a_i = max(0, 1 - rms_after / rms_before), both about the neighbours' weighted mean after the grasp (rms_after
-// with W_i - 1 degrees of freedom, W_i the summed weight), and pose i counts rho_i a_i, rho_i = clamp((W_i - min_members + 1) / 2, 0, 1): a pose with fewer neighbours than a
-// family needs counts as unaligned, smoothly. A averages over every pose, or every k-th of many (max_centres); each
-// centre's neighbours are all the poses. Every weight, mean and scatter is a smooth function of the poses, so A
-// does not jump when the fitted families split, merge or swap their order: only the freedom of the poses that change
-// family changes, one pose at a time.
+// a_i = max(0, 1 - rms_after / rms_before), both about the neighbours' weighted mean after the grasp (rms_after with
+// W_i - 1 degrees of freedom, W_i the summed weight). Pose i counts rho_i a_i, with
+// rho_i = clamp((W_i - min_members + 1) / 2, 0, 1): a pose with fewer neighbours than a family needs counts as
+// unaligned, smoothly. A averages over every pose, or every k-th of many (max_centres); each centre's neighbours are
+// all the poses. Every weight, mean and scatter is a smooth function of the poses, so A does not jump when the
+// fitted families split, merge or swap their order: only the freedom of the poses whose nearest family changes
+// changes, one pose at a time.
 class LocalAlignment {
  public:
   // `families` as find_pose_models fitted them to `after`; the nearest gives each pose its freedom.
