@@ -56,7 +56,8 @@ TEST(InputFiles, RefusalsNameTheFileAndTheRule) {
   };
   EXPECT_EQ(message(dir / "missing.yaml", kMaxYamlBytes),
             (dir / "missing.yaml").string() + ": cannot open the scene file (no such file or not readable)");
-  EXPECT_EQ(message(dir, kMaxYamlBytes), dir.string() + ": the scene file is not a regular file; rule: an input is a regular file");
+  EXPECT_EQ(message(dir, kMaxYamlBytes),
+            dir.string() + ": the scene file is not a regular file; rule: an input is a regular file");
   EXPECT_EQ(message(dir / "big.yaml", 99), (dir / "big.yaml").string() +
                                                 ": the scene file has 100 bytes; rule: at most 99");
   // A file a scope has read is held to each reader's own bound.

@@ -28,7 +28,8 @@ TEST(PoseModelsSlice, NeighbouringLengthsOfFig15cHaveOverlappingAIntervalsWhereS
   // experiments/fig15.yaml's fig15c, from 110 mm: the same seed, task and design, so the same grasps.
   std::ofstream(dir / "e.yaml") << "name: continuity\nseed: 1\ngrasps: 500\nweights: S=1,R=1,C=1,W=1,A=1,V=1,zeta=1\n"
                                    "stress_limit: 25e6\nobjects: {rotorcap: {object: rotorcap}}\n"
-                                   "tasks: {side: {task: " << src << "/experiments/tasks/rotor-side.yaml, scene: rotor}}\n"
+                                   "tasks: {side: {task: " << src
+                                << "/experiments/tasks/rotor-side.yaml, scene: rotor}}\n"
                                    "designs: {a-standard: {file: " << src << "/experiments/designs/a-standard.yaml}}\n"
                                    "studies:\n  - {name: fig15c, kind: slice, tasks: [side], designs: [a-standard], "
                                    "param: length, from: 0.11, to: 0.19, steps: 9}\n";
