@@ -16,6 +16,12 @@ std::shared_ptr<InputFiles> current_files() {
   return current;
 }
 
+[[noreturn]] void too_large(const std::filesystem::path& path, const std::string& what, std::uintmax_t bytes,
+                            std::uintmax_t max_bytes) {
+  throw InputError(path.string() + ": the " + what + " file has " + std::to_string(bytes) + " bytes; rule: at most " +
+                   std::to_string(max_bytes));
+}
+
 // A regular file of bounded size: "/dev/zero" or a FIFO named as an input would otherwise be read without end.
 std::string read_whole(const std::filesystem::path& path, const std::string& what, std::uintmax_t max_bytes) {
   const std::string name = path.string();
@@ -23,8 +29,7 @@ std::string read_whole(const std::filesystem::path& path, const std::string& wha
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw InputError(name + ": the " + what + " file is not a regular file; rule: an input is a regular file");
   if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > max_bytes)
-    throw InputError(name + ": the " + what + " file has " + std::to_string(bytes) + " bytes; rule: at most " +
-                     std::to_string(max_bytes));
+    too_large(path, what, bytes, max_bytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(name + ": cannot open the " + what + " file (no such file or not readable)");
   std::ostringstream s;
@@ -43,9 +48,7 @@ std::shared_ptr<const std::string> InputFiles::read(const std::filesystem::path&
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (const auto it = bytes_.find(key); it != bytes_.end()) {
-      if (it->second->size() > max_bytes)
-        throw InputError(path.string() + ": the " + what + " file has " + std::to_string(it->second->size()) +
-                         " bytes; rule: at most " + std::to_string(max_bytes));
+      if (it->second->size() > max_bytes) too_large(path, what, it->second->size(), max_bytes);
       return it->second;
     }
   }

@@ -60,14 +60,13 @@ std::size_t ply_type_bytes(const std::string& t) {
 // holds (a list count of 3e18 in an ASCII face made assimp 5.2 ask for 3.3 GB: the mesh fuzzer's find). ASCII: one
 // element a line, each a number per scalar and, per list, a count c (a whole number) and c numbers. Binary: every
 // element's bytes, its lists' counts included, within the file.
-void check_ply_body(const std::filesystem::path& path, const std::string& bytes, std::size_t at,
+void check_ply_body(const std::filesystem::path& path, const std::string& bytes, std::istream& in, std::size_t at,
                     const std::string& format, const std::vector<PlyElement>& elements, int header_lines) {
   const auto fail = [&](const std::string& where, const std::string& why) {
     throw InputError(path.string() + ":" + where + ": PLY body: " + why +
                      "; rule: the elements the header declares, each property's values in the file");
   };
-  if (format == "ascii") {
-    std::istringstream in(bytes.substr(at));
+  if (format == "ascii") {  // from `in`, which stands at the body
     int n = header_lines;
     std::string line;
     for (const PlyElement& e : elements)
@@ -138,12 +137,13 @@ void check_ply_body(const std::filesystem::path& path, const std::string& bytes,
 // then the lines must be: ply, format, comment / obj_info, element NAME COUNT, property TYPE NAME, property list TYPE
 // TYPE NAME, end_header. The body is then held to the header (check_ply_body).
 void check_ply_header(const std::filesystem::path& path, const std::string& bytes) {
+  // The first line decides, before any copy of the bytes (a mesh that is not PLY is never copied).
+  const bool named_ply = lower(path.extension().string()) == ".ply";
+  if (!named_ply && lower(bytes.substr(0, 3)) != "ply") return;  // not PLY: assimp decides by content
   std::istringstream in(bytes);
   std::string line;
-  const bool named_ply = lower(path.extension().string()) == ".ply";
   const bool read = static_cast<bool>(std::getline(in, line));
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (!named_ply && lower(line.substr(0, 3)) != "ply") return;  // not PLY: assimp decides by content
   if (!read || line != "ply")
     throw InputError(path.string() + ":1: PLY header: the first line is '" + line.substr(0, 40) +
                      "'; rule: a PLY file opens with the line ply");
@@ -169,7 +169,8 @@ void check_ply_header(const std::filesystem::path& path, const std::string& byte
       for (const PlyElement& e : elements)
         if (e.count > 0 && e.properties.empty()) fail(n, "element " + e.name + " has no property");
       const std::streamoff body_at = in.tellg();
-      check_ply_body(path, bytes, body_at < 0 ? bytes.size() : static_cast<std::size_t>(body_at), format, elements, n);
+      check_ply_body(path, bytes, in, body_at < 0 ? bytes.size() : static_cast<std::size_t>(body_at), format,
+                     elements, n);
       return;
     }
     if (w[0] == "comment" || w[0] == "obj_info") continue;

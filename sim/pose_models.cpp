@@ -427,7 +427,11 @@ LocalAlignment::LocalAlignment(const std::vector<PoseModel>& families, const std
       }
   }
   const std::size_t every = std::max<std::size_t>(1, (n + s.max_centres - 1) / std::max<std::size_t>(s.max_centres, 1));
-  for (std::size_t i = 0; i < n; i += every) centres_.push_back(i);
+  is_centre_.assign(n, 0);
+  for (std::size_t i = 0; i < n; i += every) {
+    centres_.push_back(i);
+    is_centre_[i] = 1;
+  }
   first_.assign(centres_.size() + 1, 0);
   for (std::size_t c = 0; c < centres_.size(); ++c) {
     const std::size_t i = centres_[c];
@@ -492,10 +496,8 @@ LocalAlignment::Estimate LocalAlignment::operator()(const std::vector<double>& m
   Estimate e;
   if (!(total > 0)) return e;
   std::vector<double> g(n, 0.0), influence(n, 0.0);
-  std::vector<char> centre(n, 0);
   for (std::size_t c = 0; c < centres_.size(); ++c) {
     const std::size_t i = centres_[c];
-    centre[i] = 1;
     if (multiplicity[i] == 0) continue;
     LocalSums sum;
     for (std::size_t at = first_[c]; at < first_[c + 1]; ++at) {
@@ -531,7 +533,7 @@ LocalAlignment::Estimate LocalAlignment::operator()(const std::vector<double>& m
   double mean = 0, var = 0;
   double counted = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    influence[k] = ((centre[k] ? g[k] - e.alignment : 0.0) + influence[k]) / total;
+    influence[k] = ((is_centre_[k] ? g[k] - e.alignment : 0.0) + influence[k]) / total;
     counted += multiplicity[k];
   }
   for (std::size_t k = 0; k < n; ++k) mean += multiplicity[k] * influence[k] / counted;

@@ -115,6 +115,7 @@ class LocalAlignment {
     std::array<double, 6> after{}, before{};
   };
   std::vector<std::size_t> centres_;  // the poses whose local alignments A averages
+  std::vector<char> is_centre_;       // by pose
   std::vector<std::size_t> first_;    // centre c's neighbours are neighbours_[first_[c], first_[c + 1])
   std::vector<Neighbour> neighbours_;
   std::size_t poses_ = 0;

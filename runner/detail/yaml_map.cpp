@@ -104,8 +104,8 @@ YAML::Node load_yaml(const std::string& text, const std::string& source, const s
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
-  // A regular file of bounded size: "/dev/zero" or a FIFO named as a design would otherwise be read without end.
-  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{16} << 20;
+  // The same checks read_input_file makes, first, for their YAML wording.
+  constexpr std::uintmax_t kMaxBytes = kMaxYamlBytes;
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": the " + what + " file is not a regular file; rule: a YAML file");
