@@ -3,9 +3,8 @@
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
 #   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace, clang for the tests), build, run the whole
-#                           test suite in Release, then under ASan + UBSan every test that runs the code in-process (not
-#                           the end-to-end scripts, the program's own runs or the statistics), then each libFuzzer target
-#                           for FUZZ_SECONDS (default 20)
+#                           test suite in Release, then under ASan + UBSan the unit and integration tests (labels:
+#                           tests/CMakeLists.txt), then each libFuzzer target for FUZZ_SECONDS (default 20)
 #   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -50,10 +49,13 @@ install_all() {  # [extra packages...]
   deps/simbody/build.sh "$SIMBODY_PREFIX"
 }
 
-build() {  # build DIR TYPE [TARGET]: all targets, or only TARGET (the quickstart and the bench need the program alone)
+build() {  # build DIR TYPE [TARGET | -DOPTION=VALUE]: all targets, or only TARGET (the quickstart and the bench need
+  # the program alone); an option is passed to CMake
+  local target=() options=()
+  if [[ ${3:-} == -D* ]]; then options=("$3"); elif [[ -n ${3:-} ]]; then target=(--target "$3"); fi
   cmake -S . -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGRIPPERLAB_WERROR="$WERROR" -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" \
-    >/dev/null
-  cmake --build "$1" -j "$JOBS" ${3:+--target "$3"}
+    "${options[@]}" >/dev/null
+  cmake --build "$1" -j "$JOBS" "${target[@]}"
 }
 
 case "${1:-}" in
@@ -75,10 +77,10 @@ case "${1:-}" in
     install_all "${TEST_PACKAGES[@]}"
     build build Release
     ctest --test-dir build --output-on-failure -j "$JOBS"
-    build build-sanitize Sanitize
+    build build-sanitize Sanitize -DGRIPPERLAB_TEST_SHARDS=2
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
-      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-exclude "e2e|process|statistics"
+      ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-regex "unit|integration"
     tests/fuzz/run_fuzzers.sh build-fuzz "${FUZZ_SECONDS:-20}" "$SIMBODY_PREFIX" ;;
   *)
     sed -n '2,12p' "$0"

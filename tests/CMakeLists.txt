@@ -5,23 +5,52 @@ include(GoogleTest)
 # Tests that read the paper's original meshes find them here; they skip, saying so, when the folder is absent.
 set(GRIPPERLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (paper, reference, objects)")
 
-# gripperlab_test(NAME [LABEL label] sources...): one test executable, its tests discovered into CTest.
+# Every test carries one label by its size, and the passes of `./setup.sh test` choose by label:
+#   unit         one function or class, in memory (the default)
+#   integration  a few modules together in-process: small experiments of a few grasps, a database, a report
+#   e2e          a whole experiment, in-process or driven from outside (a cluster, a browser)
+#   process      the gripperlab program run as a user runs it: exit codes, kills at every write, full disks
+#   statistics   thousands of draws: the intervals' coverage, a slice simulated at n = 500
+# The Release pass runs them all; the sanitizer pass runs unit and integration (`ctest -L "unit|integration"`).
+#
+# GRIPPERLAB_TEST_SHARDS: 0 (the default) makes every GoogleTest test a CTest test of its own, in a process of its
+# own, so `ctest -R NAME` runs one. N > 0 makes each test program N CTest tests (`NAME.shard-I-of-N`), each running
+# every N-th of its tests in one process (GoogleTest's GTEST_SHARD_INDEX), so that what a process builds once serves
+# all of them: signed distance fields (a process-wide cache) cost 20 s each under the sanitizers, and sim_tests runs in
+# 152 s in one process against 644 s in one process a test. The sanitizer pass uses 2.
+set(GRIPPERLAB_TEST_SHARDS 0 CACHE STRING "CTest tests per test program; 0: one per GoogleTest test")
+
+# gripperlab_test(NAME [LABEL label] [ONE_PROCESS] sources...): one test program, its tests registered with CTest.
+# ONE_PROCESS registers the program as one CTest test whatever GRIPPERLAB_TEST_SHARDS says: its tests share a
+# fixture that costs more than they do (batch_e2e_test.cpp's one simulated experiment).
 function(gripperlab_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "ONE_PROCESS" "LABEL" "")
+  if(NOT arg_LABEL)
+    set(arg_LABEL unit)
+  endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main gripperlab_warnings ${GRIPPERLAB_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE GRIPPERLAB_SHARED_DIR="${GRIPPERLAB_SHARED_DIR}"
                              GRIPPERLAB_EXE="$<TARGET_FILE:gripperlab>"
                              GRIPPERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(arg_LABEL)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${arg_LABEL})
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set(shards ${GRIPPERLAB_TEST_SHARDS})
+  if(arg_ONE_PROCESS)
+    set(shards 1)
   endif()
+  if(shards EQUAL 0)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${arg_LABEL})
+    return()
+  endif()
+  math(EXPR last "${shards} - 1")
+  foreach(i RANGE ${last})
+    add_test(NAME ${name}.shard-${i}-of-${shards} COMMAND ${name})
+    set_tests_properties(${name}.shard-${i}-of-${shards} PROPERTIES LABELS ${arg_LABEL} TIMEOUT 3600
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${i}")
+  endforeach()
 endfunction()
 
 set(GRIPPERLAB_TEST_LIBS geometry)
-gripperlab_test(geometry_tests
+gripperlab_test(geometry_tests LABEL unit
   geometry/content_hash_test.cpp
   geometry/mesh_test.cpp
   geometry/mass_properties_test.cpp
@@ -45,7 +74,7 @@ gripperlab_test(geometry_tests
   geometry/detail/polygon_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS sim)
-gripperlab_test(sim_tests
+gripperlab_test(sim_tests LABEL unit
   sim/grasp_filter_test.cpp
   sim/grasp_planner_test.cpp
   sim/grasp_simulator_test.cpp
@@ -61,7 +90,7 @@ gripperlab_test(sim_statistics_tests LABEL statistics sim/quality_indices_covera
 
 # Tests of sim's Simbody internals include Simbody themselves.
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
-gripperlab_test(sim_simbody_tests
+gripperlab_test(sim_simbody_tests LABEL unit
   sim/detail/semi_explicit_euler_test.cpp
   sim/detail/contact_law_test.cpp
   sim/detail/gripper_forces_test.cpp
@@ -71,29 +100,29 @@ gripperlab_test(sim_simbody_tests
 
 # The layering of the modules, from their sources' includes.
 set(GRIPPERLAB_TEST_LIBS "")
-gripperlab_test(layering_tests
+gripperlab_test(layering_tests LABEL unit
   deps/layering_test.cpp)
 
 # The project's Simbody build and its patches (deps/simbody), compared with LAPACK's own routines.
 find_package(LAPACK REQUIRED)
 set(GRIPPERLAB_TEST_LIBS SimTKsimbody SimTKmath SimTKcommon LAPACK::LAPACK)
-gripperlab_test(deps_tests
+gripperlab_test(deps_tests LABEL unit
   deps/simbody_patches_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS results)
-gripperlab_test(results_tests
+gripperlab_test(results_tests LABEL integration
   results/results_db_test.cpp
   results/detail/grasp_codec_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS report)
-gripperlab_test(report_tests
+gripperlab_test(report_tests LABEL integration
   report/snapshot_test.cpp
   report/svg_chart_test.cpp
   report/compare_test.cpp)
 
 find_package(SQLite3 REQUIRED)  # the tests that damage a results database's columns
 set(GRIPPERLAB_TEST_LIBS runner SQLite::SQLite3)
-gripperlab_test(runner_tests
+gripperlab_test(runner_tests LABEL integration
   runner/detail/yaml_map_test.cpp
   runner/detail/sweep_test.cpp
   runner/design_io_test.cpp
@@ -103,10 +132,13 @@ gripperlab_test(runner_tests
   runner/experiment_test.cpp
   runner/batch_test.cpp)
 add_dependencies(runner_tests gripperlab)
+# Whole experiments in-process, sharing one simulated run (label e2e, one process).
+gripperlab_test(runner_e2e_tests LABEL e2e ONE_PROCESS runner/batch_e2e_test.cpp)
+add_dependencies(runner_e2e_tests gripperlab)
 # The tests that drive the gripperlab program as a user does, in processes of its own: its commands and exit codes,
 # kills at every write, full disks, outputs, a database at scale. Label `process`: they test what the program does
-# with files and signals, and run in Release; the sanitizer pass runs the code in-process (every other test, and
-# the fuzz targets) instead of these whole runs again.
+# with files and signals, and run in Release; the sanitizer pass runs the code in-process (the unit and integration
+# tests, and the fuzz targets) instead of these whole runs again.
 gripperlab_test(runner_process_tests LABEL process
   runner/cli_test.cpp
   runner/exit_codes_test.cpp
@@ -125,7 +157,7 @@ target_link_libraries(fuzz_targets PUBLIC runner PRIVATE SQLite::SQLite3 gripper
 add_executable(write_seed_corpus fuzz/write_seed_corpus.cpp)
 target_link_libraries(write_seed_corpus PRIVATE fuzz_targets gripperlab_warnings)
 set(GRIPPERLAB_TEST_LIBS fuzz_targets runner)
-gripperlab_test(fuzz_tests fuzz/fuzz_regressions_test.cpp)
+gripperlab_test(fuzz_tests LABEL integration fuzz/fuzz_regressions_test.cpp)
 if(GRIPPERLAB_FUZZ)
   foreach(target mesh design task scene experiment grasp_record gripper results_db)
     add_executable(fuzz_${target} fuzz/libfuzzer_main.cpp)
@@ -153,8 +185,7 @@ set_tests_properties(Slurm.ArrayOfShardsThenMergeEqualsOneRun PROPERTIES SKIP_RE
                      RUN_SERIAL TRUE LABELS e2e)
 
 # The two scripts above and below carry the label e2e: they drive the gripperlab program from the outside (a
-# cluster, a browser) and are run in Release; the sanitizer pass leaves out e2e, process and statistics
-# (`ctest -LE "e2e|process|statistics"`).
+# cluster, a browser), and run in the Release pass only.
 
 # End to end: the quickstart's report in headless Chromium (tests/report/report_browser_test.sh): every image
 # loads, nothing on the console, a screenshot that is not blank. Skipped (exit 77) without the chromium package.

@@ -15,6 +15,15 @@
 #include "geometry/objects.hpp"
 #include "geometry/scene.hpp"
 
+// Whether this build runs under AddressSanitizer: gcc defines __SANITIZE_ADDRESS__, clang answers __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define GLAB_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLAB_TEST_UNDER_ASAN 1
+#endif
+#endif
+
 namespace glab::test {
 
 // ../shared/objects/NAME, or an empty path (and the test skips, saying so) when the folder is absent.

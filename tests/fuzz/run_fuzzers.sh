@@ -5,7 +5,7 @@
 # sanitizer report, a leak, a hang past 20 s or 3 GB). A crash's input is copied to tests/fuzz/regressions/NAME/ (commit it, with the fix:
 # fuzz_regressions_test runs it from then on) and the script fails.
 #   usage: tests/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [SIMBODY_PREFIX]
-# FUZZ_TARGETS="mesh scene" runs only those targets (a nightly run can give each its own core).
+# FUZZ_TARGETS="mesh scene" runs only those targets; FUZZ_JOBS=N runs N at a time (default: one a core).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$1
@@ -24,27 +24,38 @@ mkdir -p "$build/fuzz-artifacts"
 
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp"
-failed=0
-for t in "${targets[@]}"; do
-  work="$build/fuzz-work/$t"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
-  mkdir -p "$work"
+# One target: its line, and on a crash its inputs copied to regressions/ and the report's first lines. Exit 1 on a
+# crash or a failed run.
+run_target() {
+  local t=$1 work="$build/fuzz-work/$1" log="$build/fuzz-$1.log" status=0 runs kind f
+  mkdir -p "$work"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
   cp "$corpus/$t"/* "$work/"
   if [[ -d "$root/tests/fuzz/regressions/$t" ]]; then cp "$root/tests/fuzz/regressions/$t"/* "$work/" 2>/dev/null || true; fi
-  log="$build/fuzz-$t.log"
-  status=0
   "$build/tests/fuzz_$t" -seed=1 -runs=1000000 -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "$work" >"$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  found=()  # crashes, sanitizer reports, leaks, hangs, memory blow-ups; not libFuzzer's "slow-unit" notes
+  local found=()  # crashes, sanitizer reports, leaks, hangs, memory blow-ups; not libFuzzer's "slow-unit" notes
   for kind in crash leak timeout oom; do
     for f in "$build/fuzz-artifacts/$t-$kind-"*; do [[ -e $f ]] && found+=("$f"); done
   done
   echo "fuzz $t: $runs executions in $seconds s, ${#found[@]} crashes"
   if ((status != 0 || ${#found[@]} > 0)); then
-    failed=1
     mkdir -p "$root/tests/fuzz/regressions/$t"
     for f in "${found[@]}"; do cp "$f" "$root/tests/fuzz/regressions/$t/"; done
     grep -m1 -A30 "ERROR\|deadly signal\|runtime error\|Timeout\|out-of-memory" "$log" || tail -30 "$log"
+    return 1
   fi
+}
+
+# FUZZ_JOBS targets at a time (default: one a core); each prints its lines when it ends.
+jobs=${FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
+failed=0
+pids=()
+for t in "${targets[@]}"; do
+  while (($(jobs -rp | wc -l) >= jobs)); do wait -n || failed=1; done
+  run_target "$t" >"$build/fuzz-$t.out" 2>&1 &
+  pids+=("$!")
 done
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+for t in "${targets[@]}"; do cat "$build/fuzz-$t.out"; done
 exit "$failed"

@@ -121,7 +121,8 @@ TEST(MeshIo, AMalformedPlyHeaderIsRefusedWithItsLine) {
       {"hang.ply", hang}, {"hang.stl", hang}, {"hang.obj", "PLY\r\n" + body}, {"notply.ply", "solid s\nendsolid s\n"}};
   for (const auto& [file, text] : named) {
     write_text(dir / file, text);
-    const std::string e = error_of([&] { load_mesh_file(dir / file); });
+    const std::filesystem::path path = dir / file;  // clang 14 cannot capture a structured binding
+    const std::string e = error_of([&] { load_mesh_file(path); });
     EXPECT_NE(e.find(file + ":1: PLY header: the first line is '"), std::string::npos) << e;
   }
 }
@@ -179,7 +180,8 @@ TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
       {"flat.stl", "degenerate"},
   };
   for (const auto& [file, expected] : cases) {
-    const std::string msg = error_of([&] { load_mesh_file(dir / file); });
+    const std::filesystem::path path = dir / file;  // clang 14 cannot capture a structured binding
+    const std::string msg = error_of([&] { load_mesh_file(path); });
     EXPECT_NE(msg.find(file), std::string::npos) << msg;
     EXPECT_NE(msg.find(expected), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;

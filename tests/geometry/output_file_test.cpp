@@ -61,7 +61,7 @@ TEST(OutputFile, OnlyARegularFileOrNothingIsReplaced) {
   for (const auto& [path, kind] : {std::pair{dir / "fifo", "a FIFO"}, std::pair{dir / "link", "a symbolic link"},
                                    std::pair{dir / "folder", "a folder"},
                                    std::pair{std::filesystem::path("/dev/null"), "a device"}}) {
-    const std::string err = test::error_of([&] { OutputFile f(path); });
+    const std::string err = test::error_of([&p = path] { OutputFile f(p); });  // clang 14: no binding captures
     EXPECT_NE(err.find(path.string() + ": the output path is " + kind), std::string::npos) << err;
     EXPECT_NE(err.find("rule: an output is a regular file or absent"), std::string::npos) << err;
   }

@@ -551,7 +551,7 @@ TEST(Cli, TheLargestPartRunsInBoundedMemoryAndALargerOneIsRefused) {
   EXPECT_EQ(beam.status, 2);
   EXPECT_NE(beam.err.find("beam.stl: the part measures 0.52 x 0.1 x 0.1 m; rule: at most 0.5 m on each side"),
             std::string::npos) << beam.err;
-#ifdef __SANITIZE_ADDRESS__
+#ifdef GLAB_TEST_UNDER_ASAN
   GTEST_SKIP() << "an address-space limit does not apply under ASan, which reserves terabytes";
 #endif
   const std::string cmd = "ulimit -v 1000000; " + std::string(GRIPPERLAB_EXE) + " simulate --object " +

@@ -70,7 +70,7 @@ class KillPoints : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!have_strace()) GTEST_SKIP() << "strace is not installed";
-#ifdef __SANITIZE_ADDRESS__
+#ifdef GLAB_TEST_UNDER_ASAN
     GTEST_SKIP() << "run in the Release pass";
 #endif
     dir_ = test::temp_dir();

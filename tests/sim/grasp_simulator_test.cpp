@@ -299,7 +299,7 @@ TEST(GraspSimulator, BodyToleratesRollAndYawUntilItReachesTheTable) {
     const TriangleMesh right = open.right_G(), left = open.left_G();
     const GraspSimulator sim(setup.scene, gripper, settings, setup.task.interference_limit);
     for (const auto& [name, axis] : {std::pair{"roll", Eigen::Vector3d::UnitZ()}, std::pair{"yaw", Eigen::Vector3d::UnitX()}}) {
-      auto lowest = [&](double angle) {
+      auto lowest = [&, &axis = axis](double angle) {  // clang 14 cannot capture a structured binding
         const Eigen::Isometry3d X = X_WG0 * Eigen::AngleAxisd(angle, axis);
         double z = INFINITY;
         for (const TriangleMesh* m : {&body, &right, &left})
