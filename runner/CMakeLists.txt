@@ -1,8 +1,6 @@
-# runner: the command line, configuration files and experiment batches (writing their results into the results
-# store, results/). It drives sim; the executable
-# `gripperlab` is its thin main().
+# runner: configuration files and experiment batches (writing their results into the results store, results/). It
+# drives sim; the executable `gripperlab` is the command line over it.
 add_library(runner
-  cli.cpp
   design_io.cpp
   context_io.cpp
   context.cpp
@@ -14,7 +12,17 @@ add_library(runner
   detail/cell_runner.cpp
   detail/sweep.cpp
   detail/record_json.cpp
-  detail/progress.cpp
+  detail/progress.cpp)
+target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(runner PUBLIC geometry sim results report nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp NLopt::nlopt gripperlab_warnings)
+
+# The CLI layer (cli.cpp and commands/, one file per command) is the program's own: no library target holds it, so
+# the test and fuzz programs, which link `runner`, never compile or link it (the layering test checks that no
+# library code includes it).
+add_executable(gripperlab
+  main.cpp
+  cli.cpp
   commands/plan_command.cpp
   commands/simulate_command.cpp
   commands/bench_command.cpp
@@ -26,12 +34,8 @@ add_library(runner
   commands/run_command.cpp
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
-target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(runner PUBLIC geometry sim results report nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp CLI11::CLI11 NLopt::nlopt gripperlab_warnings)
+target_link_libraries(gripperlab PRIVATE runner CLI11::CLI11 yaml-cpp gripperlab_warnings)
 
 # The version printed by --version and stored with every run.
 target_compile_definitions(runner PRIVATE GRIPPERLAB_VERSION="${PROJECT_VERSION}")
-
-add_executable(gripperlab main.cpp)
-target_link_libraries(gripperlab PRIVATE runner gripperlab_warnings)
+target_compile_definitions(gripperlab PRIVATE GRIPPERLAB_VERSION="${PROJECT_VERSION}")
