@@ -217,6 +217,46 @@ OverlapBody box_body(const std::string& name, const FixedBox& f) {
   return b;
 }
 
+// The grid points of `overlap` in [lo, hi) (indices per axis), searched for the deepest point inside both bodies.
+// A block is skipped when no point of it can be deeper than `deepest`: signed distances change by at most kSlope
+// times the distance moved (a box's exact distance by 1; a field's trilinear interpolation of clamped node
+// distances by at most sqrt(3), its 16-bit rounding included), so at a point within r of the block's centre c,
+// min(-da, -db) <= min(-da(c), -db(c)) + kSlope r. The answer is the whole grid's, to the bit: the maximum does not
+// depend on the order the points are visited in. A block of at most 4^3 points is searched point by point.
+struct OverlapGrid {
+  const OverlapBody& a;
+  const OverlapBody& b;
+  Eigen::Vector3d origin;
+  double step;
+  Eigen::Vector3d point(int i, int j, int k) const { return origin + step * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5); }
+
+  void search(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, double& deepest) const {
+    constexpr double kSlope = 2;
+    const Eigen::Vector3d p_lo = point(lo.x(), lo.y(), lo.z()), p_hi = point(hi.x() - 1, hi.y() - 1, hi.z() - 1);
+    const Eigen::Vector3d c = (p_lo + p_hi) / 2;
+    const double r = (p_hi - p_lo).norm() / 2;
+    if (std::min(-a.distance_W(c), -b.distance_W(c)) + kSlope * r <= deepest) return;
+    const Eigen::Vector3i size = hi - lo;
+    if (size.maxCoeff() <= 4) {
+      for (int k = lo.z(); k < hi.z(); ++k)
+        for (int j = lo.y(); j < hi.y(); ++j)
+          for (int i = lo.x(); i < hi.x(); ++i) {
+            const Eigen::Vector3d p = point(i, j, k);
+            const double da = a.distance_W(p);
+            if (da >= -deepest) continue;
+            deepest = std::max(deepest, std::min(-da, -b.distance_W(p)));
+          }
+      return;
+    }
+    int axis = 0;  // halve the longest side
+    size.maxCoeff(&axis);
+    Eigen::Vector3i mid_hi = hi, mid_lo = lo;
+    mid_hi[axis] = mid_lo[axis] = lo[axis] + size[axis] / 2;
+    search(lo, mid_hi, deepest);
+    search(mid_lo, hi, deepest);
+  }
+};
+
 // Twice the largest depth inside both a and b over a grid on their common box (0 when they do not overlap).
 Interpenetration overlap(const OverlapBody& a, const OverlapBody& b) {
   Interpenetration out{a.name, b.name, 0, false};
@@ -227,14 +267,7 @@ Interpenetration overlap(const OverlapBody& a, const OverlapBody& b) {
   Eigen::Vector3i n;
   for (int d = 0; d < 3; ++d) n[d] = static_cast<int>(std::floor(common.sizes()[d] / step)) + 1;
   double deepest = 0;
-  for (int k = 0; k < n.z(); ++k)
-    for (int j = 0; j < n.y(); ++j)
-      for (int i = 0; i < n.x(); ++i) {
-        const Eigen::Vector3d p = common.min() + step * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
-        const double da = a.distance_W(p);
-        if (da >= -deepest) continue;
-        deepest = std::max(deepest, std::min(-da, -b.distance_W(p)));
-      }
+  OverlapGrid{a, b, common.min(), step}.search(Eigen::Vector3i::Zero(), n, deepest);
   const double bound = std::min(a.band, b.band);
   out.at_least = deepest >= bound;
   out.depth = 2 * std::min(deepest, bound);
