@@ -222,16 +222,20 @@ OverlapBody box_body(const std::string& name, const FixedBox& f) {
 // times the distance moved (a box's exact distance by 1; a field's trilinear interpolation of clamped node
 // distances by at most sqrt(3), its 16-bit rounding included), so at a point within r of the block's centre c,
 // min(-da, -db) <= min(-da(c), -db(c)) + kSlope r. The answer is the whole grid's, to the bit: the maximum does not
-// depend on the order the points are visited in. A block of at most 4^3 points is searched point by point.
+// depend on the order the points are visited in. A block of at most 4^3 points is searched point by point. The
+// search ends once a point is `cap` deep: the fields' distances are exact only to their bands, so no deeper answer
+// exists (overlap reports "at least" that depth).
 struct OverlapGrid {
   const OverlapBody& a;
   const OverlapBody& b;
   Eigen::Vector3d origin;
   double step;
+  double cap;
   Eigen::Vector3d point(int i, int j, int k) const { return origin + step * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5); }
 
   void search(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, double& deepest) const {
     constexpr double kSlope = 2;
+    if (deepest >= cap) return;
     const Eigen::Vector3d p_lo = point(lo.x(), lo.y(), lo.z()), p_hi = point(hi.x() - 1, hi.y() - 1, hi.z() - 1);
     const Eigen::Vector3d c = (p_lo + p_hi) / 2;
     const double r = (p_hi - p_lo).norm() / 2;
@@ -266,9 +270,9 @@ Interpenetration overlap(const OverlapBody& a, const OverlapBody& b) {
   const double step = std::max(0.25e-3, std::cbrt(std::max(common.volume(), 0.0) / kMaxPoints));
   Eigen::Vector3i n;
   for (int d = 0; d < 3; ++d) n[d] = static_cast<int>(std::floor(common.sizes()[d] / step)) + 1;
-  double deepest = 0;
-  OverlapGrid{a, b, common.min(), step}.search(Eigen::Vector3i::Zero(), n, deepest);
   const double bound = std::min(a.band, b.band);
+  double deepest = 0;
+  OverlapGrid{a, b, common.min(), step, bound}.search(Eigen::Vector3i::Zero(), n, deepest);
   out.at_least = deepest >= bound;
   out.depth = 2 * std::min(deepest, bound);
   return out;

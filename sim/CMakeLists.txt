@@ -10,6 +10,7 @@ add_library(sim
   parallel.cpp
   quality_indices.cpp
   pose_models.cpp
+  pose_comparison.cpp
   evaluation.cpp
   reference_scene.cpp
   grasp_simulator.cpp

@@ -39,6 +39,9 @@ struct AlignmentSettings {
   // LocalAlignment's centres: every pose up to this many, else every k-th (k = ceil(poses / max_centres)), so that
   // its cost and memory grow as poses x max_centres, not poses squared.
   std::size_t max_centres = 400;
+  // A's interval is at least A +- 1.96 SE of this many random splits into halves, each half refitted (families and
+  // local families) from its own poses: the bootstrap holds each pose's freedom at the sample's fit. 0: none.
+  int half_splits = 40;
   std::uint64_t seed = 1;
   // The user's desired pose (object in the gripper frame) and the axis, in the gripper frame, about which the
   // object may turn in it (zero: no freedom). It is then the only family, and stays where it is.

@@ -23,12 +23,46 @@ double percentile(std::vector<double> v, double q) {
   return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+// A's standard error from random halves, each refitted from its own poses (families, freedoms and local families):
+// for two disjoint halves of n poses, E[(A_1 - A_2)^2] / 4 is A's sampling variance at n poses, whatever the halves'
+// own bias. The bootstrap holds each pose's freedom at the sample's fit; the halves carry that discrete choice too
+// (docs/indices.md, "The freedom's share of the interval"). The halves are drawn in order from `rng` and refitted on
+// any thread, each into its own slot.
+double half_sample_error(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after,
+                         const AlignmentSettings& s, GraspRng& rng, int threads) {
+  const std::size_t n = after.size(), splits = static_cast<std::size_t>(std::max(s.half_splits, 0));
+  if (splits == 0 || n < 2 * s.min_members) return 0;
+  std::vector<std::vector<std::size_t>> order(splits, std::vector<std::size_t>(n));
+  for (std::vector<std::size_t>& o : order) {
+    for (std::size_t i = 0; i < n; ++i) o[i] = i;
+    for (std::size_t i = n - 1; i > 0; --i) std::swap(o[i], o[rng.next() % (i + 1)]);
+  }
+  std::vector<double> squared(splits);
+  parallel_for(splits, threads, [&](std::size_t k) {
+    double a[2];
+    for (std::size_t h = 0; h < 2; ++h) {
+      std::vector<Eigen::Isometry3d> b, e;
+      for (std::size_t i = h; i < n; i += 2) {
+        b.push_back(before[order[k][i]]);
+        e.push_back(after[order[k][i]]);
+      }
+      const PoseFit fit = find_pose_models(b, e, s);
+      a[h] = LocalAlignment(fit.models, b, e, s)(std::vector<double>(e.size(), 1.0)).alignment;
+    }
+    squared[k] = (a[0] - a[1]) * (a[0] - a[1]) / 4;
+  });
+  double sum = 0;
+  for (double v : squared) sum += v;
+  return std::sqrt(sum / static_cast<double>(splits));
+}
+
 // A and its interval, the studentised bootstrap (bootstrap-t): each resample's A is divided by its own
 // infinitesimal-jackknife error, and the quantiles of that ratio, times the sample's error, bound A. The percentile
 // interval of a ratio of scatters is too narrow at a few hundred poses (docs/indices.md, "Coverage"). A is the mean
 // of the poses' local alignments (LocalAlignment), each pose's freedom taken from the families fitted to the sample;
-// with a desired pose it is that one family's (refitted in each resample: its memberships). Draws the resamples
-// from `rng`.
+// with a desired pose it is that one family's (refitted in each resample: its memberships). Without a desired pose the
+// interval is widened to at least A +- z SE of refitted random halves (half_sample_error). Draws the resamples, then
+// the halves, from `rng`.
 void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
   std::vector<Eigen::Isometry3d> before, after;
   for (const auto& r : in.grasps)
@@ -79,8 +113,10 @@ void alignment_index_of(const IndexInputs& in, GraspRng& rng, Indices& x) {
   const bool studentised = error > 0 && !values.empty() && 40 * pivots.size() >= 39 * values.size();
   const double low = studentised ? x.A.value - error * percentile(pivots, 0.975) : percentile(values, 0.025);
   const double high = studentised ? x.A.value - error * percentile(pivots, 0.025) : percentile(values, 0.975);
-  x.A.low = std::clamp(low, 0.0, x.A.value);
-  x.A.high = std::clamp(high, x.A.value, 1.0);
+  // At least A +- z SE of the refitted halves: the bootstrap does not carry the freedom's choice.
+  const double halves = local ? kZ95 * half_sample_error(before, after, in.alignment, rng, in.threads) : 0.0;
+  x.A.low = std::clamp(std::min(low, x.A.value - halves), 0.0, x.A.value);
+  x.A.high = std::clamp(std::max(high, x.A.value + halves), x.A.value, 1.0);
 }
 
 }  // namespace

@@ -81,6 +81,7 @@ gripperlab_test(sim_tests LABEL unit
   sim/grasp_quality_test.cpp
   sim/quality_indices_test.cpp
   sim/pose_models_test.cpp
+  sim/pose_comparison_test.cpp
   sim/evaluation_test.cpp
   sim/parallel_test.cpp)
 
@@ -130,7 +131,8 @@ gripperlab_test(runner_tests LABEL integration
   runner/context_test.cpp
   runner/optimizer_test.cpp
   runner/experiment_test.cpp
-  runner/batch_test.cpp)
+  runner/batch_test.cpp
+  runner/continuity_test.cpp)
 add_dependencies(runner_tests gripperlab)
 # Whole experiments in-process, sharing one simulated run (label e2e, one process).
 gripperlab_test(runner_e2e_tests LABEL e2e ONE_PROCESS runner/batch_e2e_test.cpp)

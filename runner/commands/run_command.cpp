@@ -1,4 +1,4 @@
-// gripperlab run | export | merge | migrate | report | compare: experiment batches and their results database.
+// gripperlab run | export | merge | migrate | report | compare | continuity: experiment batches and their results database.
 #include <unistd.h>
 
 #include <array>
@@ -16,6 +16,7 @@
 #include "results/results_db.hpp"
 #include "results/results_export.hpp"
 #include "report/compare.hpp"
+#include "runner/continuity.hpp"
 #include "report/html_report.hpp"
 #include "runner/batch.hpp"
 #include "runner/commands/commands.hpp"
@@ -210,6 +211,31 @@ void add_run_commands(CLI::App& app, int& exit_code) {
         file.commit();
         std::printf("wrote %s\n", (*cmp)[3].c_str());
       }
+    });
+  });
+
+  struct ContinuityArgs {
+    std::string db, experiment;
+    ContinuityOptions options;
+    bool all = false;
+  };
+  auto ct = std::make_shared<ContinuityArgs>();
+  CLI::App* cn = app.add_subcommand("continuity", "Whether A jumps along the slices of a results database: "
+                                                  "neighbouring points with disjoint A intervals, and why");
+  cn->add_option("database", ct->db, "results.sqlite, or an output folder")->required();
+  cn->add_option("--experiment", ct->experiment, "The experiment, when the database holds several");
+  cn->add_option("--alpha", ct->options.alpha, "The pose test's level (default 0.01)")
+      ->check(CLI::Range(1e-6, 0.5));
+  cn->add_option("--permutations", ct->options.poses.permutations, "The pose test's relabellings (default 999)")
+      ->check(CLI::Range(19, 100000));
+  cn->add_flag("--all", ct->all, "Every neighbouring pair, with its pose test");
+  cn->callback([ct] {
+    const std::filesystem::path path = database_of(ct->db);
+    reading(path.string(), [&] {
+      const ResultsDb db(path, true);
+      ct->options.every_pair = ct->all;
+      const std::vector<NeighbourPair> pairs = slice_continuity(db, db.experiment_named(ct->experiment), ct->options);
+      std::printf("%s", continuity_text(pairs, ct->options, ct->all).c_str());
     });
   });
 

@@ -619,7 +619,8 @@ TEST(Cli, ADamagedDatabaseIsNamedAndNeverAborts) {
   for (std::size_t i = 4196; i < bytes.size(); i += 101) bytes[i] = static_cast<char>(bytes[i] ^ 0x5a);  // past page 1
   std::ofstream(db, std::ios::binary | std::ios::trunc) << bytes;
   for (const std::string& args : {"run " + (dir / "e.yaml").string() + " --no-report --out " + out.string(),
-                                  "export " + out.string() + " --digest", "report " + out.string()}) {
+                                  "export " + out.string() + " --digest", "report " + out.string(),
+                                  "continuity " + out.string()}) {
     const CommandResult r = run_gripperlab(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_NE(r.err.find(db.string() + ": "), std::string::npos) << args << ": " << r.err;

@@ -52,7 +52,7 @@ TEST(ExitCodes, ASchema3DatabaseIsRefusedReadOnlyUntilMigrated) {
   ASSERT_EQ(run_gripperlab(cat("run ", exp, " --no-report --out ", (dir / "new").string())).status, kExitOk);
   const auto old = dir / "old.sqlite";
   test::write_schema3_copy(dir / "new" / "results.sqlite", old);
-  for (const char* reader : {"export %s --digest", "report %s --out r.html", "compare %s %s"}) {
+  for (const char* reader : {"export %s --digest", "report %s --out r.html", "compare %s %s", "continuity %s"}) {
     std::string args = reader;
     for (std::size_t at; (at = args.find("%s")) != std::string::npos;) args.replace(at, 2, old.string());
     const CommandResult r = run_gripperlab(args);

@@ -1,11 +1,11 @@
 // A along a real landscape slice (sim/pose_models.hpp, LocalAlignment, through a whole run): the paper's Fig. 15c,
 // the standard finger's length from the side, 110-190 mm at n = 500, where the families' own A had disjoint
 // neighbours while S stayed put (docs/indices.md, "the local family"). Neighbouring points may have disjoint A
-// intervals only where their S intervals are disjoint too. Label `statistics`: 4,500 simulated grasps, a few
-// minutes on 2 cores in Release.
+// intervals only where their S intervals are disjoint too, or their poses differ (runner/continuity.hpp, the check
+// `gripperlab continuity` makes of any run). Label `statistics`: 4,500 simulated grasps, a few minutes on 2 cores in
+// Release.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -14,15 +14,13 @@
 #include "../test_support.hpp"
 #include "results/results_db.hpp"
 #include "runner/batch.hpp"
-#include "runner/detail/record_json.hpp"
+#include "runner/continuity.hpp"
 #include "runner/experiment.hpp"
 
 namespace glab {
 namespace {
 
-bool disjoint(const Interval& a, const Interval& b) { return a.high < b.low || b.high < a.low; }
-
-TEST(PoseModelsSlice, NeighbouringLengthsOfFig15cHaveOverlappingAIntervalsWhereSDoes) {
+TEST(PoseModelsSlice, NeighbouringLengthsOfFig15cHaveNoJumpInA) {
   const auto dir = test::temp_dir();
   const std::string src = GRIPPERLAB_SOURCE_DIR;
   // experiments/fig15.yaml's fig15c, from 110 mm: the same seed, task and design, so the same grasps.
@@ -39,24 +37,16 @@ TEST(PoseModelsSlice, NeighbouringLengthsOfFig15cHaveOverlappingAIntervalsWhereS
   o.progress = false;
   run_batch(load_experiment(dir / "e.yaml"), o);
   const ResultsDb db(results_path(o.out), true);
-  struct Point {
-    double length;
-    Indices x;
-  };
-  std::vector<Point> points;
-  for (const std::string& cell : db.experiment_cells("continuity"))
-    for (const CellEvaluation& e : db.cell_evaluations(cell))
-      points.push_back({e.label.at("length").get<double>(), indices_from_json(db.evaluation(e.evaluation)->indices)});
-  ASSERT_EQ(points.size(), 9u);
-  std::sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.length < b.length; });
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Indices &a = points[i].x, &b = points[i + 1].x;
-    std::printf("length %.0f mm: A %.3f [%.3f, %.3f], S %.3f [%.3f, %.3f]\n", points[i].length * 1e3, a.A.value,
-                a.A.low, a.A.high, a.S.value, a.S.low, a.S.high);
-    EXPECT_FALSE(disjoint(a.A, b.A) && !disjoint(a.S, b.S))
-        << "A jumps from " << a.A.value << " [" << a.A.low << ", " << a.A.high << "] at " << points[i].length * 1e3
-        << " mm to " << b.A.value << " [" << b.A.low << ", " << b.A.high << "] at " << points[i + 1].length * 1e3
-        << " mm while S goes from " << a.S.value << " to " << b.S.value;
+  const std::vector<NeighbourPair> pairs = slice_continuity(db, "continuity");
+  ASSERT_EQ(pairs.size(), 8u);  // 9 lengths
+  std::printf("%s", continuity_text(pairs, ContinuityOptions{}, true).c_str());
+  for (const NeighbourPair& p : pairs) {
+    EXPECT_EQ(p.axis, "length");
+    EXPECT_LT(p.from.at("length").get<double>(), p.to.at("length").get<double>());
+    EXPECT_FALSE(p.jump()) << "A jumps from " << p.a_from.value << " [" << p.a_from.low << ", " << p.a_from.high
+                           << "] at " << p.from.dump() << " to " << p.a_to.value << " [" << p.a_to.low << ", "
+                           << p.a_to.high << "] at " << p.to.dump() << " while S goes from " << p.s_from.value
+                           << " to " << p.s_to.value << " and the poses' p-value is " << p.poses.p_value;
   }
 }
 

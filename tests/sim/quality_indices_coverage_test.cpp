@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "pose_family_mixtures.hpp"
+#include "sim/parallel.hpp"
 
 namespace glab {
 namespace {
@@ -70,20 +71,21 @@ TEST(QualityIndicesCoverage, BootstrapIntervalOfWCovers) {
       // Every pose the same: A has one family and nothing to bootstrap but its fit.
       in.grasps.push_back(r);
     }
+    in.alignment.half_splits = 0;  // A is not under test here: its refitted halves would only cost time
     W += holds(compute_indices(in, Weights{}).W, 1.0 / 3);
   }
   expect_coverage(W, "W");
 }
 
 // A, on the mixtures of pose_models_test: one family, two families, a family in uniform scatter. Its interval is the
-// studentised bootstrap's; over 2,000 draws each it covers 93.8-94.2 % (docs/indices.md, "Coverage").
+// studentised bootstrap's, widened to at least A +- 1.96 SE of refitted halves (docs/indices.md, "Coverage").
 TEST(QualityIndicesCoverage, BootstrapIntervalOfACovers) {
   for (const auto& families : {test::one_family(), test::two_families(), test::family_in_scatter()}) {
-    int A = 0;
-    double truth = 0;
-    for (int t = 0; t < kTrials; ++t) {
+    // The draws are independent, two at a time (each into its own slot; the count does not depend on the order).
+    std::vector<char> held(kTrials, 0);
+    const double truth = test::Mixture(families, 150, 1000).true_alignment();
+    parallel_for(kTrials, 2, [&](std::size_t t) {
       const test::Mixture m(families, 150, 1000 + static_cast<std::uint64_t>(t));
-      truth = m.true_alignment();
       IndexInputs in;
       for (std::size_t i = 0; i < m.after.size(); ++i) {
         GraspRecord r = with_outcome(Outcome::success);
@@ -92,8 +94,10 @@ TEST(QualityIndicesCoverage, BootstrapIntervalOfACovers) {
         in.grasps.push_back(r);
       }
       in.seed = 1000 + static_cast<std::uint64_t>(t);
-      A += holds(compute_indices(in, Weights{}).A, truth);
-    }
+      held[t] = holds(compute_indices(in, Weights{}).A, m.true_alignment());
+    });
+    int A = 0;
+    for (char h : held) A += h;
     expect_coverage(A, "A of " + std::to_string(families.size()) + " families, share " +
                            std::to_string(families[0].share) + " (true A " + std::to_string(truth) + ")");
   }
