@@ -49,13 +49,14 @@ install_all() {  # [extra packages...]
   deps/simbody/build.sh "$SIMBODY_PREFIX"
 }
 
-build() {  # build DIR TYPE [TARGET | -DOPTION=VALUE]: all targets, or only TARGET (the quickstart and the bench need
-  # the program alone); an option is passed to CMake
-  local target=() options=()
-  if [[ ${3:-} == -D* ]]; then options=("$3"); elif [[ -n ${3:-} ]]; then target=(--target "$3"); fi
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGRIPPERLAB_WERROR="$WERROR" -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" \
+build() {  # build DIR TYPE [TARGET | -DOPTION=VALUE ...]: all targets, or only the TARGETs named (the quickstart and
+  # the bench need the program alone, the sanitizer pass its test programs); an option is passed to CMake
+  local dir=$1 type=$2 targets=() options=()
+  shift 2
+  for a in "$@"; do if [[ $a == -D* ]]; then options+=("$a"); else targets+=(--target "$a"); fi; done
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE="$type" -DGRIPPERLAB_WERROR="$WERROR" -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" \
     "${options[@]}" >/dev/null
-  cmake --build "$1" -j "$JOBS" "${target[@]}"
+  cmake --build "$dir" -j "$JOBS" "${targets[@]}"
 }
 
 case "${1:-}" in
@@ -77,7 +78,7 @@ case "${1:-}" in
     install_all "${TEST_PACKAGES[@]}"
     build build Release
     ctest --test-dir build --output-on-failure -j "$JOBS"
-    build build-sanitize Sanitize -DGRIPPERLAB_TEST_SHARDS=2
+    build build-sanitize Sanitize -DGRIPPERLAB_TEST_SHARDS=2 tests-unit-integration
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
       ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-regex "unit|integration"

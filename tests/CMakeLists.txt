@@ -29,6 +29,9 @@ function(gripperlab_test name)
     set(arg_LABEL unit)
   endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  set_property(GLOBAL APPEND PROPERTY GRIPPERLAB_TESTS_${arg_LABEL} ${name})
+  # The tests' own code at -O1 in Release: it only drives the libraries (at -O3), and compiles a third quicker.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_link_libraries(${name} PRIVATE GTest::gtest_main gripperlab_warnings ${GRIPPERLAB_TEST_LIBS})
   target_compile_definitions(${name} PRIVATE GRIPPERLAB_SHARED_DIR="${GRIPPERLAB_SHARED_DIR}"
                              GRIPPERLAB_EXE="$<TARGET_FILE:gripperlab>"
@@ -133,7 +136,6 @@ gripperlab_test(runner_tests LABEL integration
   runner/experiment_test.cpp
   runner/batch_test.cpp
   runner/continuity_test.cpp)
-add_dependencies(runner_tests gripperlab)
 # Whole experiments in-process, sharing one simulated run (label e2e, one process).
 gripperlab_test(runner_e2e_tests LABEL e2e ONE_PROCESS runner/batch_e2e_test.cpp)
 add_dependencies(runner_e2e_tests gripperlab)
@@ -168,6 +170,13 @@ if(GRIPPERLAB_FUZZ)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# The programs of the sanitizer pass (labels unit and integration), so that it builds only what it runs:
+# `cmake --build DIR --target tests-unit-integration` (./setup.sh test).
+get_property(unit_programs GLOBAL PROPERTY GRIPPERLAB_TESTS_unit)
+get_property(integration_programs GLOBAL PROPERTY GRIPPERLAB_TESTS_integration)
+add_custom_target(tests-unit-integration)
+add_dependencies(tests-unit-integration ${unit_programs} ${integration_programs})
 
 # Benchmarks: programs that print their figures (never timed tests). Built with the tests, run by hand.
 add_executable(planning_bench bench/planning_bench.cpp)
