@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "geometry/errors.hpp"
 #include "runner/detail/record_json.hpp"
 
 namespace glab {
@@ -101,6 +102,16 @@ std::vector<NeighbourPair> slice_continuity(const ResultsDb& db, const std::stri
       points.push_back(std::move(p));
     }
     if (points.empty()) continue;
+    // Every point names the slice's parameters, or the neighbours are not defined (a damaged label).
+    for (const Point& p : points) {
+      bool same = p.at.size() == points.front().at.size();
+      for (const auto& [name, v] : points.front().at) same = same && p.at.count(name) == 1;
+      if (!same)
+        throw InputError(db.path().string() + ": cell " + key + ": the point " + p.label.dump() +
+                         " does not name the parameters of " + points.front().label.dump() +
+                         "; rule: every point of a slice names its parameters (the file is damaged: delete it, or "
+                         "restore it, and run again)");
+    }
     std::vector<const Point*> all;
     for (const Point& p : points) all.push_back(&p);
     const std::string study = cell->study + " (" + cell->object + ", " + cell->task + ", " + cell->design + ")";

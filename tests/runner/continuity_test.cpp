@@ -4,10 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sqlite3.h>
+
+#include <filesystem>
 #include <set>
 
 #include "../test_support.hpp"
 #include "batch_support.hpp"
+#include "geometry/errors.hpp"
 
 namespace glab {
 namespace {
@@ -53,6 +57,23 @@ TEST(Continuity, PairsNeighboursAlongEachAxisAndExplainsEachDisjointPair) {
   EXPECT_EQ(along_angle, 3u);
   const std::string text = continuity_text(pairs, o, true);
   EXPECT_NE(text.find("9 neighbouring pairs"), std::string::npos) << text;
+
+  // A damaged label (a point naming another parameter) is bad input naming the file, not an internal error.
+  const auto damaged = dir / "damaged.sqlite";
+  std::filesystem::copy_file(results_path(dir / "out"), damaged);
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(damaged.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE cell_evaluations SET label = '{\"other\": 1, \"valid\": true}' WHERE position = 1",
+                         nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  try {
+    (void)slice_continuity(ResultsDb(damaged, true), "cont", o);
+    ADD_FAILURE() << "a damaged label was read";
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find(damaged.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("{\"other\":1,\"valid\":true}"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
