@@ -124,6 +124,34 @@ int run(const RunArgs& args) {
   return s.cells_failed ? kExitCellFailed : kExitOk;
 }
 
+// gripperlab continuity: the neighbouring slice points of a stored run whose A intervals are disjoint, and why.
+void add_continuity_command(CLI::App& app) {
+  struct ContinuityArgs {
+    std::string db, experiment;
+    ContinuityOptions options;
+    bool all = false;
+  };
+  auto ct = std::make_shared<ContinuityArgs>();
+  CLI::App* cn = app.add_subcommand("continuity", "Whether A jumps along the slices of a results database: "
+                                                  "neighbouring points with disjoint A intervals, and why");
+  cn->add_option("database", ct->db, "results.sqlite, or an output folder")->required();
+  cn->add_option("--experiment", ct->experiment, "The experiment, when the database holds several");
+  cn->add_option("--alpha", ct->options.alpha, "The pose test's level (default 0.01)")
+      ->check(CLI::Range(1e-6, 0.5));
+  cn->add_option("--permutations", ct->options.poses.permutations, "The pose test's relabellings (default 999)")
+      ->check(CLI::Range(19, 100000));
+  cn->add_flag("--all", ct->all, "Every neighbouring pair, with its pose test");
+  cn->callback([ct] {
+    const std::filesystem::path path = database_of(ct->db);
+    reading(path.string(), [&] {
+      const ResultsDb db(path, true);
+      ct->options.every_pair = ct->all;
+      const std::vector<NeighbourPair> pairs = slice_continuity(db, db.experiment_named(ct->experiment), ct->options);
+      std::printf("%s", continuity_text(pairs, ct->options, ct->all).c_str());
+    });
+  });
+}
+
 }  // namespace
 
 void add_run_commands(CLI::App& app, int& exit_code) {
@@ -214,30 +242,7 @@ void add_run_commands(CLI::App& app, int& exit_code) {
     });
   });
 
-  struct ContinuityArgs {
-    std::string db, experiment;
-    ContinuityOptions options;
-    bool all = false;
-  };
-  auto ct = std::make_shared<ContinuityArgs>();
-  CLI::App* cn = app.add_subcommand("continuity", "Whether A jumps along the slices of a results database: "
-                                                  "neighbouring points with disjoint A intervals, and why");
-  cn->add_option("database", ct->db, "results.sqlite, or an output folder")->required();
-  cn->add_option("--experiment", ct->experiment, "The experiment, when the database holds several");
-  cn->add_option("--alpha", ct->options.alpha, "The pose test's level (default 0.01)")
-      ->check(CLI::Range(1e-6, 0.5));
-  cn->add_option("--permutations", ct->options.poses.permutations, "The pose test's relabellings (default 999)")
-      ->check(CLI::Range(19, 100000));
-  cn->add_flag("--all", ct->all, "Every neighbouring pair, with its pose test");
-  cn->callback([ct] {
-    const std::filesystem::path path = database_of(ct->db);
-    reading(path.string(), [&] {
-      const ResultsDb db(path, true);
-      ct->options.every_pair = ct->all;
-      const std::vector<NeighbourPair> pairs = slice_continuity(db, db.experiment_named(ct->experiment), ct->options);
-      std::printf("%s", continuity_text(pairs, ct->options, ct->all).c_str());
-    });
-  });
+  add_continuity_command(app);
 
   auto report_db = std::make_shared<std::string>();
   auto report_out = std::make_shared<std::string>();
