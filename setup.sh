@@ -3,8 +3,8 @@
 # runs a job. Run from the repository root.
 #   ./setup.sh quickstart   install, build (Release), run experiments/quickstart.yaml; out/quickstart/report.html
 #   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace, clang for the tests), build, run the whole
-#                           test suite in Release, then under ASan + UBSan the unit and integration tests (labels:
-#                           tests/CMakeLists.txt), then each libFuzzer target for FUZZ_SECONDS (default 20)
+#                           test suite in Release, then under ASan + UBSan (clang) the unit and integration tests
+#                           (labels: tests/CMakeLists.txt), then each libFuzzer target for FUZZ_SECONDS (default 20)
 #   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(
-  g++ cmake make pkg-config
+  g++ cmake make ninja-build pkg-config
   libeigen3-dev libfcl-dev libassimp-dev libosmesa6-dev libembree-dev
   libqhull-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev libcgal-dev libsqlite3-dev
   libgtest-dev libpng-dev libxxhash-dev
@@ -54,8 +54,16 @@ build() {  # build DIR TYPE [TARGET | -DOPTION=VALUE ...]: all targets, or only 
   local dir=$1 type=$2 targets=() options=()
   shift 2
   for a in "$@"; do if [[ $a == -D* ]]; then options+=("$a"); else targets+=(--target "$a"); fi; done
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE="$type" -DGRIPPERLAB_WERROR="$WERROR" -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" \
-    "${options[@]}" >/dev/null
+  # A folder configured for another compiler is configured afresh (CMake cannot switch a folder's compiler).
+  local compiler=() generator=()
+  for a in "${options[@]}"; do [[ $a == -DCMAKE_CXX_COMPILER=* ]] && compiler=("${a#*=}"); done
+  if ((${#compiler[@]})) && [[ -f $dir/CMakeCache.txt ]] &&
+    ! grep -q "^CMAKE_CXX_COMPILER:[A-Z]*=.*${compiler[0]}\$" "$dir/CMakeCache.txt"; then
+    rm -rf "$dir"
+  fi
+  [[ -f $dir/CMakeCache.txt ]] || generator=(-G Ninja)  # a folder made earlier keeps its generator
+  cmake -S . -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE="$type" -DGRIPPERLAB_WERROR="$WERROR" \
+    -DGRIPPERLAB_SIMBODY_PREFIX="$SIMBODY_PREFIX" "${options[@]}" >/dev/null
   cmake --build "$dir" -j "$JOBS" "${targets[@]}"
 }
 
@@ -78,7 +86,7 @@ case "${1:-}" in
     install_all "${TEST_PACKAGES[@]}"
     build build Release
     ctest --test-dir build --output-on-failure -j "$JOBS"
-    build build-sanitize Sanitize -DGRIPPERLAB_TEST_SHARDS=2 tests-unit-integration
+    build build-sanitize Sanitize -DCMAKE_CXX_COMPILER=clang++ -DGRIPPERLAB_TEST_SHARDS=2 tests-unit-integration
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
       ctest --test-dir build-sanitize --output-on-failure -j "$JOBS" --label-regex "unit|integration"

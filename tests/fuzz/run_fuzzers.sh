@@ -14,7 +14,9 @@ prefix=${3:-/opt/gripperlab/simbody}
 targets=(mesh design task scene experiment grasp_record gripper results_db)
 if [[ -n ${FUZZ_TARGETS:-} ]]; then read -r -a targets <<<"$FUZZ_TARGETS"; fi
 
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize -DGRIPPERLAB_FUZZ=ON \
+generator=()
+[[ -f $build/CMakeCache.txt ]] || generator=(-G Ninja)
+cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize -DGRIPPERLAB_FUZZ=ON \
   -DGRIPPERLAB_SIMBODY_PREFIX="$prefix" >/dev/null
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target write_seed_corpus "${targets[@]/#/fuzz_}"
 corpus="$build/fuzz-corpus"
