@@ -60,14 +60,19 @@ PoseModel model_from(const Eigen::Isometry3d& Xi, const Eigen::Isometry3d& Xk, c
   return m;
 }
 
+// Whether pose X lies within the tolerances of model m: pose_model_distance's `within`, with the position (the same
+// expression as offsets_of's) checked first, so that the angle's acos is taken only for poses near enough.
+bool within_tolerances(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s) {
+  const Eigen::Vector3d dp = X.translation() - m.X_GO.translation();
+  const double position = m.free_turn ? (dp - dp.dot(m.axis_G) * m.axis_G).norm() : dp.norm();
+  return position <= s.position_tolerance && offsets_of(m, X).angle <= s.angle_tolerance;
+}
+
 std::vector<std::size_t> inliers(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after,
                                  const std::vector<std::size_t>& among, const AlignmentSettings& s) {
   std::vector<std::size_t> in;
-  for (std::size_t i : among) {
-    bool within = false;
-    pose_model_distance(m, after[i], s, &within);
-    if (within) in.push_back(i);
-  }
+  for (std::size_t i : among)
+    if (within_tolerances(m, after[i], s)) in.push_back(i);
   return in;
 }
 
@@ -103,9 +108,7 @@ void move_to_mean(PoseModel& m, const std::vector<double>& weights, const std::v
 // beyond the kernel's widths from the pose at their mean (the object does turn or slide).
 bool keeps_turning(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after, std::size_t b,
                    const AlignmentSettings& s) {
-  bool on = false;
-  pose_model_distance(m, after[b], s, &on);
-  if (!on) return false;
+  if (!within_tolerances(m, after[b], s)) return false;
   PoseModel fixed;
   fixed.free_turn = false;
   fixed.X_GO = after[m.members.front()];
