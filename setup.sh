@@ -55,10 +55,10 @@ build() {  # build DIR TYPE [TARGET | -DOPTION=VALUE ...]: all targets, or only 
   shift 2
   for a in "$@"; do if [[ $a == -D* ]]; then options+=("$a"); else targets+=(--target "$a"); fi; done
   # A folder configured for another compiler is configured afresh (CMake cannot switch a folder's compiler).
-  local compiler=() generator=()
-  for a in "${options[@]}"; do [[ $a == -DCMAKE_CXX_COMPILER=* ]] && compiler=("${a#*=}"); done
-  if ((${#compiler[@]})) && [[ -f $dir/CMakeCache.txt ]] &&
-    ! grep -q "^CMAKE_CXX_COMPILER:[A-Z]*=.*${compiler[0]}\$" "$dir/CMakeCache.txt"; then
+  local compiler="" generator=()
+  for a in "${options[@]}"; do [[ $a == -DCMAKE_CXX_COMPILER=* ]] && compiler=${a#*=}; done
+  if [[ -n $compiler && -f $dir/CMakeCache.txt ]] &&
+    ! grep -q "^CMAKE_CXX_COMPILER:[A-Z]*=.*${compiler}\$" "$dir/CMakeCache.txt"; then
     rm -rf "$dir"
   fi
   [[ -f $dir/CMakeCache.txt ]] || generator=(-G Ninja)  # a folder made earlier keeps its generator

@@ -23,13 +23,17 @@ struct Offsets {
   double position = 0, angle = 0;
 };
 
-Offsets offsets_of(const PoseModel& m, const Eigen::Isometry3d& X) {
+// Pose X's offsets from model m: its distance from the centre (from the axis, for a turning model) and its angle to
+// the centre's rotation (to the axis). Apart, so that a tolerance test takes the angle's acos only when it must.
+double position_offset(const PoseModel& m, const Eigen::Isometry3d& X) {
   const Eigen::Vector3d dp = X.translation() - m.X_GO.translation();
-  if (m.free_turn)
-    return {(dp - dp.dot(m.axis_G) * m.axis_G).norm(),
-            std::acos(std::clamp((X.linear() * m.axis_O).dot(m.axis_G), -1.0, 1.0))};
-  return {dp.norm(), rotation_angle(X.linear() * m.X_GO.linear().transpose())};
+  return m.free_turn ? (dp - dp.dot(m.axis_G) * m.axis_G).norm() : dp.norm();
 }
+double angle_offset(const PoseModel& m, const Eigen::Isometry3d& X) {
+  if (m.free_turn) return std::acos(std::clamp((X.linear() * m.axis_O).dot(m.axis_G), -1.0, 1.0));
+  return rotation_angle(X.linear() * m.X_GO.linear().transpose());
+}
+Offsets offsets_of(const PoseModel& m, const Eigen::Isometry3d& X) { return {position_offset(m, X), angle_offset(m, X)}; }
 
 // The squared distance in units of the kernel's widths.
 double tolerance_distance2(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s) {
@@ -60,12 +64,10 @@ PoseModel model_from(const Eigen::Isometry3d& Xi, const Eigen::Isometry3d& Xk, c
   return m;
 }
 
-// Whether pose X lies within the tolerances of model m: pose_model_distance's `within`, with the position (the same
-// expression as offsets_of's) checked first, so that the angle's acos is taken only for poses near enough.
+// Whether pose X lies within the tolerances of model m, the position checked first: most poses fail it, and then
+// the angle's acos is not taken.
 bool within_tolerances(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s) {
-  const Eigen::Vector3d dp = X.translation() - m.X_GO.translation();
-  const double position = m.free_turn ? (dp - dp.dot(m.axis_G) * m.axis_G).norm() : dp.norm();
-  return position <= s.position_tolerance && offsets_of(m, X).angle <= s.angle_tolerance;
+  return position_offset(m, X) <= s.position_tolerance && angle_offset(m, X) <= s.angle_tolerance;
 }
 
 std::vector<std::size_t> inliers(const PoseModel& m, const std::vector<Eigen::Isometry3d>& after,
@@ -333,9 +335,8 @@ PoseFit fit(std::vector<PoseModel> models, const std::vector<Eigen::Isometry3d>&
 
 }  // namespace
 
-double pose_model_distance(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s, bool* within) {
+double pose_model_distance(const PoseModel& m, const Eigen::Isometry3d& X, const AlignmentSettings& s) {
   const Offsets o = offsets_of(m, X);
-  if (within) *within = o.angle <= s.angle_tolerance && o.position <= s.position_tolerance;
   return std::hypot(o.position / s.position_scale, o.angle / s.angle_scale);
 }
 

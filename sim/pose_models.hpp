@@ -60,9 +60,8 @@ struct PoseModel {
   double rms_before = 0, rms_after = 0, alignment = 0;
 };
 
-// The distance of pose X_GO to the model in scaled units, and whether it is within the tolerances.
-double pose_model_distance(const PoseModel& model, const Eigen::Isometry3d& X_GO, const AlignmentSettings& s,
-                           bool* within = nullptr);
+// The distance of pose X_GO to the model in scaled units.
+double pose_model_distance(const PoseModel& model, const Eigen::Isometry3d& X_GO, const AlignmentSettings& s);
 
 // A fit: the families, largest first, A over them, and A's standard error by the infinitesimal jackknife (the
 // spread of each pose's influence on A, the families' centres and memberships held), for A's studentised bootstrap.
