@@ -29,7 +29,8 @@ std::string fixed(double v, int digits = 3) {
 }
 
 double index_value(const json& x, const std::string& k) {
-  return x[k].is_object() ? x[k]["value"].get<double>() : x[k].get<double>();
+  const json& v = x.at(k);
+  return v.is_object() ? v.at("value").get<double>() : v.get<double>();
 }
 
 const char* const kStyle = R"css(
@@ -61,8 +62,8 @@ std::string img(const std::string& uri, const std::string& alt) {
 }
 
 std::string interval_cell(const json& i) {
-  return "<td title=\"95% interval, n=" + std::to_string(i["n"].get<long long>()) + "\">" + fixed(i["value"]) +
-         " <small>[" + fixed(i["low"]) + ", " + fixed(i["high"]) + "]</small></td>";
+  return "<td title=\"95% interval, n=" + std::to_string(i.at("n").get<long long>()) + "\">" + fixed(i.at("value")) +
+         " <small>[" + fixed(i.at("low")) + ", " + fixed(i.at("high")) + "]</small></td>";
 }
 
 struct CellData {
@@ -80,12 +81,12 @@ std::string evaluation_row(const std::string& name, const CellEvaluation& ce, co
     return row + "<td colspan=10 class=l>invalid design: " + html_escape(e.summary.value("reason", std::string())) +
            "</td></tr>";
   const json& x = e.indices;
-  for (const char* k : {"S", "R", "C", "W", "A"}) row += interval_cell(x[k]);
-  row += "<td>" + fixed(x["V"]) + "</td><td>" + fixed(x["zeta"]) + "</td><td><b>" + fixed(x["Q"], 4) + "</b></td>";
-  const auto& o = x["outcomes"];
-  auto n = [&](const char* k) { return std::to_string(o[k].get<int>()); };
+  for (const char* k : {"S", "R", "C", "W", "A"}) row += interval_cell(x.at(k));
+  row += "<td>" + fixed(x.at("V")) + "</td><td>" + fixed(x.at("zeta")) + "</td><td><b>" + fixed(x.at("Q"), 4) + "</b></td>";
+  const auto& o = x.at("outcomes");
+  auto n = [&](const char* k) { return std::to_string(o.at(k).get<int>()); };
   return row + "<td class=l><small>" + n("success") + " ok, " + n("interference") + " interf., " +
-         std::to_string(o["dropped"].get<int>() + o["slipped"].get<int>()) + " lost, " + n("missed") + " missed, " +
+         std::to_string(o.at("dropped").get<int>() + o.at("slipped").get<int>()) + " lost, " + n("missed") + " missed, " +
          n("collision") + " coll., " + n("unstable") + " unst.</small></td><td>" + fixed(e.seconds, 1) + "</td></tr>";
 }
 
@@ -139,8 +140,8 @@ std::string param_label(const std::string& p) {
 }
 
 std::string slice_section(const CellData& c) {
-  const json axes = c.cell.definition["study"]["axes"];
-  const std::string p1 = axes[0]["param"];
+  const json axes = c.cell.definition.at("study").at("axes");
+  const std::string p1 = axes.at(0).at("param");
   if (axes.size() == 1) {
     LineChart chart;
     chart.title = c.cell.study + ": " + c.cell.object + ", " + c.cell.task + ", " + c.cell.design;
@@ -154,12 +155,12 @@ std::string slice_section(const CellData& c) {
       const bool with_interval = std::string(k).size() == 1 && std::string("SRCWA").find(k) != std::string::npos;
       for (std::size_t i = 0; i < c.links.size(); ++i) {
         const StoredEvaluation& e = c.evaluations[i];
-        s.x.push_back(c.links[i].label[p1].get<double>());
+        s.x.push_back(c.links[i].label.at(p1).get<double>());
         const bool valid = e.summary.value("valid", true);
         s.y.push_back(valid ? index_value(e.indices, k) : NAN);
         if (with_interval) {
-          s.low.push_back(valid ? e.indices[k]["low"].get<double>() : NAN);
-          s.high.push_back(valid ? e.indices[k]["high"].get<double>() : NAN);
+          s.low.push_back(valid ? e.indices.at(k).at("low").get<double>() : NAN);
+          s.high.push_back(valid ? e.indices.at(k).at("high").get<double>() : NAN);
         }
       }
       chart.series.push_back(s);
@@ -168,10 +169,10 @@ std::string slice_section(const CellData& c) {
                                                                   ", with 95 % intervals (bars); gaps are invalid designs.") +
            "</div>";
   }
-  const std::string p2 = axes[1]["param"];
+  const std::string p2 = axes.at(1).at("param");
   std::vector<double> xs, ys;
   for (const CellEvaluation& l : c.links) {
-    const double a = l.label[p1], b = l.label[p2];
+    const double a = l.label.at(p1), b = l.label.at(p2);
     if (std::find(xs.begin(), xs.end(), a) == xs.end()) xs.push_back(a);
     if (std::find(ys.begin(), ys.end(), b) == ys.end()) ys.push_back(b);
   }
@@ -186,7 +187,7 @@ std::string slice_section(const CellData& c) {
     m.y = ys;
     m.z.assign(ys.size(), std::vector<double>(xs.size(), NAN));
     for (std::size_t i = 0; i < c.links.size(); ++i) {
-      const auto cx = std::find(xs.begin(), xs.end(), c.links[i].label[p1].get<double>()) - xs.begin();
+      const auto cx = std::find(xs.begin(), xs.end(), c.links[i].label.at(p1).get<double>()) - xs.begin();
       const auto cy = std::find(ys.begin(), ys.end(), c.links[i].label[p2].get<double>()) - ys.begin();
       if (c.evaluations[i].summary.value("valid", true))
         m.z[static_cast<std::size_t>(cy)][static_cast<std::size_t>(cx)] = index_value(c.evaluations[i].indices, k);
@@ -206,7 +207,7 @@ const json& swept_offset(const StoredGrasp& g) {
 }
 
 ClassStrip sweep_strip(const CellData& c, const json& axis, const std::vector<StoredGrasp>& grasps) {
-  const std::string name = axis["axis"];
+  const std::string name = axis.at("axis");
   const bool angle = name == "roll" || name == "yaw";
   ClassStrip strip;
   strip.title = c.cell.study + ": " + c.cell.design + " on " + c.cell.object + ", " + c.cell.task;
@@ -215,7 +216,7 @@ ClassStrip sweep_strip(const CellData& c, const json& axis, const std::vector<St
   for (const StoredGrasp& g : grasps) {
     const json& o = swept_offset(g);
     if (o.empty()) continue;
-    points.push_back({o[0].get<double>() * (angle ? 1 : 1e3), g.record.value("class", g.outcome)});
+    points.push_back({o.at(0).get<double>() * (angle ? 1 : 1e3), g.record.value("class", g.outcome)});
   }
   std::sort(points.begin(), points.end());
   for (const auto& [x, cls] : points) {
@@ -234,10 +235,10 @@ std::string nominal_grasp_figure(const CellData& c, const StoredEvaluation& e, P
       !drawn.insert(c.cell.object + "/" + c.cell.task + "/" + c.cell.design).second)
     return "";
   StoredGrasp nominal;
-  nominal.outcome = e.indices["nominal"].value("outcome", std::string("success"));
-  nominal.record = {{"X_OG", e.summary["nominal_X_OG"]}};
-  const Eigen::Vector3d p = pose_from_json(e.summary["nominal_X_OG"]).translation() * 1e3;
-  return figure(img(pictures.gripper_at(def["scene"], def["fingers"], nominal), "nominal grasp"),
+  nominal.outcome = e.indices.at("nominal").value("outcome", std::string("success"));
+  nominal.record = {{"X_OG", e.summary.at("nominal_X_OG")}};
+  const Eigen::Vector3d p = pose_from_json(e.summary.at("nominal_X_OG")).translation() * 1e3;
+  return figure(img(pictures.gripper_at(def.at("scene"), def.at("fingers"), nominal), "nominal grasp"),
                 "The nominal grasp of " + html_escape(c.cell.design) + " on " + html_escape(c.cell.object) +
                     ", the offsets' origin: the open gripper with its body, the TCP at (" + fixed(p.x(), 1) + ", " +
                     fixed(p.y(), 1) + ", " + fixed(p.z(), 1) + ") mm in the object's frame; coloured by its outcome (" +
@@ -248,26 +249,26 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
   if (c.evaluations.empty()) return "";
   const StoredEvaluation& e = c.evaluations[0];
   const std::string nominal = nominal_grasp_figure(c, e, pictures, drawn);
-  const json offsets = e.summary["offsets"];
+  const json offsets = e.summary.at("offsets");
   ClassMap m;
   m.title = c.cell.design + ": " + c.cell.object + ", " + c.cell.task;
   auto label = [](const json& a) {
-    const std::string n = a["axis"];
+    const std::string n = a.at("axis");
     return n + (n == "roll" || n == "yaw" ? " offset (deg)" : " offset (m)");
   };
-  m.x_label = label(offsets[0]);
-  m.y_label = offsets.size() > 1 ? label(offsets[1]) : "";
+  m.x_label = label(offsets.at(0));
+  m.y_label = offsets.size() > 1 ? label(offsets.at(1)) : "";
   const std::vector<StoredGrasp> grasps = db.grasp_summaries(e.key);
   std::string shares;
-  for (const auto& [k, v] : e.indices["classes"].items())
-    shares += html_escape(k) + " " + fixed(100 * v["share"].get<double>(), 1) + " %, ";
+  for (const auto& [k, v] : e.indices.at("classes").items())
+    shares += html_escape(k) + " " + fixed(100 * v.at("share").get<double>(), 1) + " %, ";
   const std::string caption = "Success space: " + shares + "nominal grasp " +
-                              html_escape(e.indices["nominal"]["class"].get<std::string>()) + ".";
-  if (offsets.size() == 1) return nominal + figure(svg_class_strip(sweep_strip(c, offsets[0], grasps)), caption);
+                              html_escape(e.indices.at("nominal").at("class").get<std::string>()) + ".";
+  if (offsets.size() == 1) return nominal + figure(svg_class_strip(sweep_strip(c, offsets.at(0), grasps)), caption);
   for (const StoredGrasp& g : grasps) {
     const json& o = swept_offset(g);
     if (o.empty()) continue;
-    const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
+    const double a = o.at(0), b = o.size() > 1 ? o.at(1).get<double>() : 0.0;
     if (std::find(m.x.begin(), m.x.end(), a) == m.x.end()) m.x.push_back(a);
     if (std::find(m.y.begin(), m.y.end(), b) == m.y.end()) m.y.push_back(b);
   }
@@ -277,7 +278,7 @@ std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pict
   for (const StoredGrasp& g : grasps) {
     const json& o = swept_offset(g);
     if (o.empty()) continue;
-    const double a = o[0], b = o.size() > 1 ? o[1].get<double>() : 0.0;
+    const double a = o.at(0), b = o.size() > 1 ? o.at(1).get<double>() : 0.0;
     const auto cx = std::find(m.x.begin(), m.x.end(), a) - m.x.begin(), cy = std::find(m.y.begin(), m.y.end(), b) - m.y.begin();
     m.cls[static_cast<std::size_t>(cy)][static_cast<std::size_t>(cx)] = g.record.value("class", g.outcome);
   }
@@ -291,25 +292,25 @@ std::string transitions_table(const std::vector<CellData>& cells) {
   std::string rows;
   for (const CellData& c : cells) {
     if (c.cell.kind != StudyKind::sweep || c.evaluations.empty()) continue;
-    const json& offsets = c.evaluations[0].summary["offsets"];
+    const json& offsets = c.evaluations[0].summary.at("offsets");
     if (!offsets.is_array() || offsets.size() != 1) continue;
-    const std::string axis = offsets[0]["axis"];
+    const std::string axis = offsets.at(0).at("axis");
     const bool angle = axis == "roll" || axis == "yaw";
     const double scale = angle ? 1 : 1e3;
     const char* unit = angle ? " deg" : " mm";
-    const json& t = c.evaluations[0].indices.contains("transition") ? c.evaluations[0].indices["transition"] : json();
+    const json& t = c.evaluations[0].indices.contains("transition") ? c.evaluations[0].indices.at("transition") : json();
     std::string simulated = "none: every grasp aligned", verdict;
     if (t.is_object())
-      simulated = fixed(t["offset"].get<double>() * scale, 2) + unit + ", " + html_escape(t["class"]) + " (" +
+      simulated = fixed(t.at("offset").get<double>() * scale, 2) + unit + ", " + html_escape(t.at("class")) + " (" +
                   html_escape(t.value("end_reason", std::string())) + ")";
-    const json& study = c.cell.definition["study"];
+    const json& study = c.cell.definition.at("study");
     std::string expected = "—";
     if (study.contains("expect")) {
-      const double lo = study["expect"][0].get<double>() * scale, hi = study["expect"][1].get<double>() * scale;
+      const double lo = study.at("expect").at(0).get<double>() * scale, hi = study.at("expect").at(1).get<double>() * scale;
       expected = fixed(lo, angle ? 1 : 2) + "–" + fixed(hi, angle ? 1 : 2) + unit;
       if (!t.is_object()) verdict = "later than the real gripper";
       else {
-        const double x = t["offset"].get<double>() * scale;
+        const double x = t.at("offset").get<double>() * scale;
         verdict = x > hi ? "later than the real gripper" : x < 0.7 * lo ? "much earlier" : "conservative and close";
       }
     }
@@ -325,7 +326,7 @@ std::string transitions_table(const std::vector<CellData>& cells) {
 
 std::string optimize_section(const CellData& c, Pictures& pictures) {
   LineChart chart;
-  const json& study = c.cell.definition["study"];
+  const json& study = c.cell.definition.at("study");
   const std::string method = study.value("method", "nelder-mead");
   chart.title = "Optimisation (" + method + "): " + c.cell.object + ", " + c.cell.task + ", from " + c.cell.design;
   chart.x_label = "evaluation";
@@ -360,16 +361,16 @@ std::string optimize_section(const CellData& c, Pictures& pictures) {
   const json& r = c.cell.result;
   std::string out = "<div class=grid>" + figure(svg_line_chart(chart), "Q of every evaluation (seeds first) with its interval (Q at the indices' interval ends), and the best so far.");
   for (const char* which : {"start", "best"}) {
-    const json& t = r[which];
+    const json& t = r.at(which);
     std::string params;
-    for (const json& pj : c.cell.definition["study"]["params"]) {
+    for (const json& pj : c.cell.definition.at("study").at("params")) {
       const std::string p = pj;
-      params += p + " " + short_number(t["design"][p]) + ", ";
+      params += p + " " + short_number(t.at("design").at(p)) + ", ";
     }
     out += figure(img(pictures.fingers(r.value(std::string(which) + "_fingers", json())), which),
                   std::string(which == std::string("start") ? "Before" : "After") + " (evaluation " +
-                      std::to_string(t["number"].get<int>()) + "): " + html_escape(params) + "Q " + fixed(t["Q"], 4) +
-                      (t.contains("Q_low") ? " [" + fixed(t["Q_low"], 4) + ", " + fixed(t["Q_high"], 4) + "]" : ""));
+                      std::to_string(t.at("number").get<int>()) + "): " + html_escape(params) + "Q " + fixed(t.at("Q"), 4) +
+                      (t.contains("Q_low") ? " [" + fixed(t.at("Q_low"), 4) + ", " + fixed(t.at("Q_high"), 4) + "]" : ""));
   }
   return out + "</div>";
 }
@@ -379,9 +380,9 @@ std::string optimize_section(const CellData& c, Pictures& pictures) {
 std::string family_section(const CellData& c, const std::vector<CellData>& cells, Pictures& pictures) {
   const json& r = c.cell.result;
   std::string names, rows, figs;
-  for (const json& m : r["members"]) names += (names.empty() ? "" : ", ") + m["name"].get<std::string>();
-  for (const json& m : r["members"]) {
-    const std::string name = m["name"];
+  for (const json& m : r.at("members")) names += (names.empty() ? "" : ", ") + m.at("name").get<std::string>();
+  for (const json& m : r.at("members")) {
+    const std::string name = m.at("name");
     const json* alone = nullptr;  // the best single-cell optimum of this member, with its indices
     std::string alone_study;
     for (const CellData& o : cells) {
@@ -389,13 +390,13 @@ std::string family_section(const CellData& c, const std::vector<CellData>& cells
           o.cell.object + "/" + o.cell.task != name)
         continue;
       for (std::size_t i = 0; i < o.links.size(); ++i)
-        if (o.links[i].label.value("number", -1) == o.cell.result["best"].value("number", -2) &&
-            (!alone || o.evaluations[i].indices["Q"].get<double>() > (*alone)["Q"].get<double>())) {
+        if (o.links[i].label.value("number", -1) == o.cell.result.at("best").value("number", -2) &&
+            (!alone || o.evaluations[i].indices.at("Q").get<double>() > (*alone).at("Q").get<double>())) {
           alone = &o.evaluations[i].indices;
           alone_study = o.cell.study;
         }
     }
-    const json& fam = m["best"];
+    const json& fam = m.at("best");
     RadarChart chart;
     chart.title = name;
     for (const char* k : kIndexNames) chart.axes.push_back(std::string(k) == "zeta" ? "ζ" : k);
@@ -409,21 +410,21 @@ std::string family_section(const CellData& c, const std::vector<CellData>& cells
     if (alone) chart.series.push_back(a);
     figs += figure(svg_radar_chart(chart), html_escape(name) + ": the family design's indices" +
                                                (alone ? " beside the optimum found alone" : "") + " (1 = the better).");
-    const double q = fam["Q"].get<double>();
-    rows += "<tr><td>" + html_escape(name) + "</td><td>" + fixed(m["weight"].get<double>(), 2) + "</td><td>" +
-            fixed(q, 4) + "</td>" + interval_cell(fam["S"]) + interval_cell(fam["W"]) + interval_cell(fam["A"]) +
-            interval_cell(fam["C"]) + "<td>" +
-            (alone ? fixed((*alone)["Q"].get<double>(), 4) + " <small>(" + html_escape(alone_study) + ")</small>" : "—") +
-            "</td><td>" + (alone ? fixed((*alone)["Q"].get<double>() - q, 4) : "—") + "</td></tr>";
+    const double q = fam.at("Q").get<double>();
+    rows += "<tr><td>" + html_escape(name) + "</td><td>" + fixed(m.at("weight").get<double>(), 2) + "</td><td>" +
+            fixed(q, 4) + "</td>" + interval_cell(fam.at("S")) + interval_cell(fam.at("W")) + interval_cell(fam.at("A")) +
+            interval_cell(fam.at("C")) + "<td>" +
+            (alone ? fixed((*alone).at("Q").get<double>(), 4) + " <small>(" + html_escape(alone_study) + ")</small>" : "—") +
+            "</td><td>" + (alone ? fixed((*alone).at("Q").get<double>() - q, 4) : "—") + "</td></tr>";
   }
   std::size_t infeasible = 0;
   std::string first_rule;
   for (const CellEvaluation& l : c.links)
-    if (l.label.contains("infeasible") && l.label.value("member", "") == r["members"][0].value("name", "")) {
-      if (infeasible++ == 0) first_rule = l.label["infeasible"];
+    if (l.label.contains("infeasible") && l.label.value("member", "") == r.at("members").at(0).value("name", "")) {
+      if (infeasible++ == 0) first_rule = l.label.at("infeasible");
     }
   std::string floors;
-  const json floor_list = c.cell.definition["study"].value("floors", json::object());  // a value: items() refers to it
+  const json floor_list = c.cell.definition.at("study").value("floors", json::object());  // a value: items() refers to it
   for (const auto& [member, f] : floor_list.items())
     for (const auto& [index, v] : f.items()) floors += (floors.empty() ? "" : ", ") + index + " ≥ " + fixed(v, 3) + " on " + member;
   return "<h3>One design for " + html_escape(names) + " (" + html_escape(r.value("combine", std::string())) +
@@ -471,14 +472,14 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
   for (const CellData& c : cells) {
     const json& def = c.cell.definition;
     if (seen_scenes.insert(c.cell.object + "/" + c.cell.task).second && def.contains("scene"))
-      scenes += figure(img(pictures.scene(def["scene"]), "scene"), "Task <b>" + html_escape(c.cell.task) + "</b>, object " +
+      scenes += figure(img(pictures.scene(def.at("scene")), "scene"), "Task <b>" + html_escape(c.cell.task) + "</b>, object " +
                                                                      html_escape(c.cell.object) + ", scene " +
-                                                                     html_escape(def["scene"].value("name", std::string())));
+                                                                     html_escape(def.at("scene").value("name", std::string())));
     if (seen_designs.insert(c.cell.design).second && def.contains("fingers")) {
       std::string params;
-      for (const auto& [k, v] : def["design"].items())
+      for (const auto& [k, v] : def.at("design").items())
         if (k != "name" && v.is_number() && v.get<double>() != 0) params += k + " " + short_number(v) + ", ";
-      designs += figure(img(pictures.fingers(def["fingers"]), c.cell.design), "<b>" + html_escape(c.cell.design) +
+      designs += figure(img(pictures.fingers(def.at("fingers")), c.cell.design), "<b>" + html_escape(c.cell.design) +
                                                                                  "</b>: " + html_escape(params));
     }
   }
@@ -512,7 +513,7 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
     const std::string label = html_escape(c.cell->task + ", " + c.cell->design);
     grasp_figs += "<h3>" + html_escape(c.cell->design + " on " + c.cell->object + ", task " + c.cell->task) +
                   "</h3><div class=grid>" +
-                  figure(img(pictures.targets(def["scene"], grasps), "targets"),
+                  figure(img(pictures.targets(def.at("scene"), grasps), "targets"),
                          "Grasp targets on the object, " + label + ", coloured by outcome (green success, orange "
                          "interference, red failure, grey unstable).") +
                   grasp_gallery(db, c, grasps, pictures) + "</div>";

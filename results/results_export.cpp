@@ -101,21 +101,21 @@ void write_evaluations(const std::vector<Row>& rows, std::ostream& ev) {
     const bool has_indices = x.contains("S");
     for (const char* k : indices) {
       if (has_indices)
-        ev << "," << num(x[k]["value"]) << "," << num(x[k]["low"]) << "," << num(x[k]["high"]) << ","
-           << x[k]["n"].get<long long>();
+        ev << "," << num(x.at(k).at("value")) << "," << num(x.at(k).at("low")) << "," << num(x.at(k).at("high")) << ","
+           << x.at(k).at("n").get<long long>();
       else
         ev << ",,,,";
     }
     if (has_indices) {
-      ev << "," << num(x["V"]) << "," << num(x["zeta"]) << "," << num(x["Q"]);
-      for (const char* o : kOutcomes) ev << "," << x["outcomes"][o].get<long long>();
+      ev << "," << num(x.at("V")) << "," << num(x.at("zeta")) << "," << num(x.at("Q"));
+      for (const char* o : kOutcomes) ev << "," << x.at("outcomes").at(o).get<long long>();
     } else if (x.contains("classes")) {  // a sweep: its outcome counts over the offsets
       ev << ",,,";
       for (const char* o : kOutcomes) {
         long long n = 0;
-        for (const auto& [k, v] : x["classes"].items())
+        for (const auto& [k, v] : x.at("classes").items())
           if (k == o || (std::string(o) == "success" && (k == "aligned" || k == "misaligned")))
-            n += v["count"].get<long long>();
+            n += v.at("count").get<long long>();
         ev << "," << n;
       }
     } else {
@@ -198,7 +198,7 @@ nlohmann::json keyframes_json(const ResultsDb& db, const std::string& wanted) {
                                               "distance from the gripper's z axis"}};
   json neighbours = json::array();
   if (c.definition.contains("scene"))
-    for (const json& n : c.definition["scene"]["neighbours"]) neighbours.push_back(n.value("name", ""));
+    for (const json& n : c.definition.at("scene").at("neighbours")) neighbours.push_back(n.value("name", ""));
   out["neighbours"] = neighbours;
   out["grasps"] = json::array();
   for (const CellEvaluation& link : db.cell_evaluations(c.key)) {
@@ -209,8 +209,8 @@ nlohmann::json keyframes_json(const ResultsDb& db, const std::string& wanted) {
       for (const StoredGrasp& sg : grasps)
         if (sg.round == k.round && sg.position == k.position) {
           g["end_reason"] = sg.record.value("end_reason", "");
-          if (sg.record.contains("index")) g["grasp_index"] = sg.record["index"];
-          if (sg.record.contains("offset")) g["offset"] = sg.record["offset"];
+          if (sg.record.contains("index")) g["grasp_index"] = sg.record.at("index");
+          if (sg.record.contains("offset")) g["offset"] = sg.record.at("offset");
         }
       g["frames"] = json::array();
       for (const StoredFrame& f : k.frames) g["frames"].push_back(frame_json(f));

@@ -134,7 +134,7 @@ std::string outcome_breakdown(const std::vector<GraspCell>& cells) {
   bool objects = false;
   for (const GraspCell& c : cells) objects = objects || c.cell->object != cells.front().cell->object;
   for (const GraspCell& c : cells) {
-    const json& o = c.evaluation->indices["outcomes"];
+    const json& o = c.evaluation->indices.at("outcomes");
     if (!o.is_object()) continue;
     chart.rows.push_back(c.cell->design + " · " + c.cell->task + (objects ? " · " + c.cell->object : ""));
     std::vector<double> row;
@@ -190,11 +190,11 @@ std::string outcome_rule(const StoredGrasp& g, const StoredKeyframes* k, const j
                     fmt("%.3f", r.value("interference", 0.0));
     if (k && k->frames.size() > 1 && scene.contains("neighbours")) {
       const StoredFrame &a = k->frames.front(), &b = k->frames.back();
-      for (std::size_t n = 0; n < a.X_WN.size() && n < scene["neighbours"].size(); ++n) {
+      for (std::size_t n = 0; n < a.X_WN.size() && n < scene.at("neighbours").size(); ++n) {
         const double moved = (b.X_WN[n].translation() - a.X_WN[n].translation()).norm();
         const double turned = Eigen::AngleAxisd(b.X_WN[n].linear() * a.X_WN[n].linear().transpose()).angle();
         if (moved > 1e-4 || turned > 1e-3)
-          s += "; " + esc(scene["neighbours"][n].value("name", "neighbour")) + " moved " + fmt("%.1f", moved * 1e3) +
+          s += "; " + esc(scene.at("neighbours")[n].value("name", "neighbour")) + " moved " + fmt("%.1f", moved * 1e3) +
                " mm and turned " + fmt("%.1f", turned * 180 / std::numbers::pi) + "°";
       }
     }
@@ -215,21 +215,21 @@ std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, const std::ve
     const auto g = std::find_if(grasps.begin(), grasps.end(),
                                 [&](const StoredGrasp& x) { return x.round == k.round && x.position == k.position; });
     if (g == grasps.end()) continue;
-    const std::string rule = outcome_rule(*g, &k, def["scene"]);
+    const std::string rule = outcome_rule(*g, &k, def.at("scene"));
     const std::string title = (k.outcome == "success" ? "A success" : "Failure: " + esc(k.outcome)) + ", " + label +
                               " (grasp " + std::to_string(k.position) + ")";
     std::string end;
     if (k.frames.empty()) {
-      end = "<img src=\"" + pictures.gripper_at(def["scene"], def["fingers"], *g) + "\" alt=\"" + title + "\">";
+      end = "<img src=\"" + pictures.gripper_at(def.at("scene"), def.at("fingers"), *g) + "\" alt=\"" + title + "\">";
       out += "<figure>" + end + "<figcaption>" + title + ", the open gripper at the grasp pose (the approach was "
              "blocked before anything moved): " + rule + ".</figcaption></figure>";
       continue;
     }
     const std::vector<std::string> end_uri =
-        pictures.keyframes(def["scene"], def["fingers"], k, {k.frames.size() - 1}, pictures.width(), pictures.height());
+        pictures.keyframes(def.at("scene"), def.at("fingers"), k, {k.frames.size() - 1}, pictures.width(), pictures.height());
     const std::vector<std::size_t> which = film_frames(k.frames);
     const std::vector<std::string> uris =
-        pictures.keyframes(def["scene"], def["fingers"], k, which, pictures.width() * 2 / 3,
+        pictures.keyframes(def.at("scene"), def.at("fingers"), k, which, pictures.width() * 2 / 3,
                            pictures.height() * 2 / 3);
     out += "<figure class=\"end-state\"><img src=\"" + end_uri.front() + "\" alt=\"end state\"><figcaption>" + title +
            ", its end state (" + esc(frame_title(k.frames.back())) + "): " + rule + ".</figcaption></figure>";

@@ -29,18 +29,18 @@ const TriangleMesh& Pictures::mesh(const std::string& key) {
 
 void Pictures::add_scene(const nlohmann::json& scene, std::vector<DrawItem>& items, bool neighbours) {
   auto box = [&](const nlohmann::json& b, Rgb color) {
-    owned_.push_back(box_mesh({b["size"][0].get<double>(), b["size"][1].get<double>(), b["size"][2].get<double>()}));
-    items.push_back({nullptr, pose_from_json(b["X_WB"]), color});
+    owned_.push_back(box_mesh({b.at("size").at(0).get<double>(), b.at("size").at(1).get<double>(), b.at("size").at(2).get<double>()}));
+    items.push_back({nullptr, pose_from_json(b.at("X_WB")), color});
   };
-  box(scene["table"], kTable);
-  items.push_back({nullptr, pose_from_json(scene["target"]["X_WO"]), kObject});
-  items.back().mesh = &mesh(scene["target"]["mesh"]);
+  box(scene.at("table"), kTable);
+  items.push_back({nullptr, pose_from_json(scene.at("target").at("X_WO")), kObject});
+  items.back().mesh = &mesh(scene.at("target").at("mesh"));
   if (neighbours)
-    for (const auto& n : scene["neighbours"]) {
-      items.push_back({nullptr, pose_from_json(n["X_WO"]), kNeighbour});
-      items.back().mesh = &mesh(n["mesh"]);
+    for (const auto& n : scene.at("neighbours")) {
+      items.push_back({nullptr, pose_from_json(n.at("X_WO")), kNeighbour});
+      items.back().mesh = &mesh(n.at("mesh"));
     }
-  for (const auto& o : scene["obstacles"]) box(o, kObstacle);
+  for (const auto& o : scene.at("obstacles")) box(o, kObstacle);
 }
 
 // Boxes were pushed into owned_ in the order their items were added with a null mesh.
@@ -67,8 +67,8 @@ std::string Pictures::scene(const nlohmann::json& scene) {
   if (scene.is_null()) return "";
   std::vector<DrawItem> items;
   owned_.reserve(64);
-  items.push_back({&mesh(scene["target"]["mesh"]), pose_from_json(scene["target"]["X_WO"]), kObject});
-  for (const auto& n : scene["neighbours"]) items.push_back({&mesh(n["mesh"]), pose_from_json(n["X_WO"]), kNeighbour});
+  items.push_back({&mesh(scene.at("target").at("mesh")), pose_from_json(scene.at("target").at("X_WO")), kObject});
+  for (const auto& n : scene.at("neighbours")) items.push_back({&mesh(n.at("mesh")), pose_from_json(n.at("X_WO")), kNeighbour});
   const std::size_t focus = items.size();
   add_scene(scene, items, false);
   items.erase(items.begin() + static_cast<std::ptrdiff_t>(focus) + 1);  // add_scene's second copy of the target
@@ -78,10 +78,10 @@ std::string Pictures::scene(const nlohmann::json& scene) {
 void Pictures::add_gripper(const nlohmann::json& f, const Eigen::Isometry3d& X_WG, double q_right, double q_left,
                            Rgb color, std::vector<DrawItem>& items) {
   // The stored fingers are open: each at half the opening from G's z axis, the right one on +x.
-  const double open = f["opening"].get<double>() / 2;
-  items.push_back({&mesh(f["right_G"]), X_WG * Eigen::Translation3d(q_right - open, 0, 0), color});
-  items.push_back({&mesh(f["left_G"]), X_WG * Eigen::Translation3d(open - q_left, 0, 0), color});
-  items.push_back({&mesh(f["body_G"]), X_WG, color});
+  const double open = f.at("opening").get<double>() / 2;
+  items.push_back({&mesh(f.at("right_G")), X_WG * Eigen::Translation3d(q_right - open, 0, 0), color});
+  items.push_back({&mesh(f.at("left_G")), X_WG * Eigen::Translation3d(open - q_left, 0, 0), color});
+  items.push_back({&mesh(f.at("body_G")), X_WG, color});
 }
 
 std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const nlohmann::json& f,
@@ -89,7 +89,7 @@ std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const 
                                              int width, int height) {
   std::vector<std::string> uris;
   if (scene.is_null() || f.is_null() || grasp.frames.empty()) return uris;
-  const TriangleMesh& object = mesh(scene["target"]["mesh"]);
+  const TriangleMesh& object = mesh(scene.at("target").at("mesh"));
   const Eigen::Vector3d c_O = object.bounding_box().center();
   // One camera for the grasp: the object and the gripper as they were when the close began (or at the start).
   std::size_t ref = 0;
@@ -111,9 +111,9 @@ std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const 
     owned_.reserve(64);
     add_scene(scene, items, false);
     items[1].X_WM = fr.X_WO;
-    const nlohmann::json& neighbours = scene["neighbours"];
+    const nlohmann::json& neighbours = scene.at("neighbours");
     for (std::size_t n = 0; n < neighbours.size() && n < fr.X_WN.size(); ++n)
-      items.push_back({&mesh(neighbours[n]["mesh"]), fr.X_WN[n], kNeighbour});
+      items.push_back({&mesh(neighbours[n].at("mesh")), fr.X_WN[n], kNeighbour});
     add_gripper(f, fr.X_WG, fr.q_right, fr.q_left, c, items);
     Camera camera = base_camera;
     const Eigen::Vector3d follow = fr.X_WO * c_O - r.X_WO * c_O;
@@ -129,16 +129,16 @@ std::string Pictures::fingers(const nlohmann::json& f) {
   if (f.is_null()) return "";
   std::vector<DrawItem> items;
   owned_.reserve(4);
-  items.push_back({&mesh(f["right_G"]), Eigen::Isometry3d::Identity(), kFinger});
-  items.push_back({&mesh(f["left_G"]), Eigen::Isometry3d::Identity(), kFinger});
-  items.push_back({&mesh(f["body_G"]), Eigen::Isometry3d::Identity(), kBase});
+  items.push_back({&mesh(f.at("right_G")), Eigen::Isometry3d::Identity(), kFinger});
+  items.push_back({&mesh(f.at("left_G")), Eigen::Isometry3d::Identity(), kFinger});
+  items.push_back({&mesh(f.at("body_G")), Eigen::Isometry3d::Identity(), kBase});
   // The gripper frame: z is the approach, x the closing axis; look from the side and below the tip.
   return shoot(items, {0.9, 0.8, -0.75});
 }
 
 std::string Pictures::targets(const nlohmann::json& scene, const std::vector<StoredGrasp>& grasps) {
   if (scene.is_null()) return "";
-  const TriangleMesh& object = mesh(scene["target"]["mesh"]);
+  const TriangleMesh& object = mesh(scene.at("target").at("mesh"));
   std::vector<DrawItem> items = {{&object, Eigen::Isometry3d::Identity(), {0.8f, 0.82f, 0.86f}}};
   // Each target as a needle along its approach, ending at the TCP, so targets inside the object's outline show.
   const double size = object.bounding_box().diagonal().norm();
@@ -146,7 +146,7 @@ std::string Pictures::targets(const nlohmann::json& scene, const std::vector<Sto
   std::size_t shown = 0;
   for (const StoredGrasp& g : grasps) {
     if (g.round != 0 || !g.record.contains("X_OG")) continue;
-    const Eigen::Isometry3d X_OG = pose_from_json(g.record["X_OG"]);
+    const Eigen::Isometry3d X_OG = pose_from_json(g.record.at("X_OG"));
     Eigen::Isometry3d X_needle = X_OG;
     X_needle.translate(Eigen::Vector3d(0, 0, -length / 2));
     owned_.push_back(box_mesh({r * 0.6, r * 0.6, length}));
@@ -166,11 +166,11 @@ std::string Pictures::gripper_at(const nlohmann::json& scene, const nlohmann::js
   std::vector<DrawItem> items;
   owned_.reserve(64);
   add_scene(scene, items, true);
-  const Eigen::Isometry3d X_WG = pose_from_json(scene["target"]["X_WO"]) * pose_from_json(g.record["X_OG"]);
+  const Eigen::Isometry3d X_WG = pose_from_json(scene.at("target").at("X_WO")) * pose_from_json(g.record.at("X_OG"));
   const Rgb c = outcome_rgb(g.outcome);
-  items.push_back({&mesh(f["right_G"]), X_WG, c});
-  items.push_back({&mesh(f["left_G"]), X_WG, c});
-  items.push_back({&mesh(f["body_G"]), X_WG, c});
+  items.push_back({&mesh(f.at("right_G")), X_WG, c});
+  items.push_back({&mesh(f.at("left_G")), X_WG, c});
+  items.push_back({&mesh(f.at("body_G")), X_WG, c});
   return shoot(items, {-1, 1.3, -0.9});
 }
 
