@@ -27,10 +27,20 @@ set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRI
 option(GRIPPERLAB_WERROR "Treat compiler warnings as errors" OFF)
 # GRIPPERLAB_BUILD_TESTS: build the GoogleTest suite under tests/ and register it with CTest.
 option(GRIPPERLAB_BUILD_TESTS "Build the unit tests" ON)
+# GRIPPERLAB_UNITY: compile the program's command files and each test program's files a few to a unit (CMake's
+# unity build), so that the headers they share (CLI11, GoogleTest, Eigen, json) are parsed and their templates
+# instantiated once a batch instead of once a file. The libraries stay a file a unit. Off: a file a unit throughout.
+option(GRIPPERLAB_UNITY "Unity build of the CLI layer and the test programs" ON)
 # GRIPPERLAB_FUZZ: also build one libFuzzer program per fuzz target (tests/fuzz), with our code instrumented for
-# libFuzzer's coverage. Clang only; use it with the Sanitize type in a build folder of its own
-# (tests/fuzz/run_fuzzers.sh configures one).
-option(GRIPPERLAB_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# libFuzzer's coverage. Clang only, with the Sanitize type. OFF (the default); ON: libFuzzer's whole instrumentation,
+# edges and every comparison's operands, for long runs in a folder of their own (tests/fuzz/run_fuzzers.sh configures
+# one); EDGES: edge counters only, which slow the tests by about 3 %, so that the sanitizer tree of `./setup.sh test`
+# also builds the fuzz programs for its bounded run (the comparison hooks made the tests 2.5 times slower).
+set(GRIPPERLAB_FUZZ OFF CACHE STRING "libFuzzer programs and our code's coverage: OFF, ON (edges and comparisons), EDGES")
+set_property(CACHE GRIPPERLAB_FUZZ PROPERTY STRINGS OFF ON EDGES)
+if(NOT GRIPPERLAB_FUZZ MATCHES "^(OFF|ON|EDGES)$")
+  message(FATAL_ERROR "GRIPPERLAB_FUZZ is '${GRIPPERLAB_FUZZ}'; rule: OFF, ON or EDGES")
+endif()
 
 # Every dependency but Simbody is a Debian 12 package (see setup.sh for the list); Simbody is built from Debian's source
 # package by deps/simbody/build.sh and found through GRIPPERLAB_SIMBODY_PREFIX (cmake/Simbody.cmake).
@@ -61,7 +71,11 @@ if(GRIPPERLAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GRIPPERLAB_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(GRIPPERLAB_FUZZ STREQUAL "EDGES")
+    add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+  else()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 # Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> results -> geometry, and

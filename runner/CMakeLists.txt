@@ -36,6 +36,7 @@ add_executable(gripperlab
   commands/finger_command.cpp
   commands/mesh_info_command.cpp)
 target_link_libraries(gripperlab PRIVATE runner CLI11::CLI11 yaml-cpp gripperlab_warnings)
+set_target_properties(gripperlab PROPERTIES UNITY_BUILD ${GRIPPERLAB_UNITY} UNITY_BUILD_BATCH_SIZE 7)
 
 # The version printed by --version and stored with every run.
 target_compile_definitions(runner PRIVATE GRIPPERLAB_VERSION="${PROJECT_VERSION}")

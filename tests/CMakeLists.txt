@@ -20,15 +20,23 @@ set(GRIPPERLAB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shar
 # 152 s in one process against 644 s in one process a test. The sanitizer pass uses 2.
 set(GRIPPERLAB_TEST_SHARDS 0 CACHE STRING "CTest tests per test program; 0: one per GoogleTest test")
 
-# gripperlab_test(NAME [LABEL label] [ONE_PROCESS] sources...): one test program, its tests registered with CTest.
+# gripperlab_test(NAME [LABEL label] [COST cost] [ONE_PROCESS] sources...): one test program, its tests registered
+# with CTest.
 # ONE_PROCESS registers the program as one CTest test whatever GRIPPERLAB_TEST_SHARDS says: its tests share a
 # fixture that costs more than they do (batch_e2e_test.cpp's one simulated experiment).
+# COST (default 0) is CTest's scheduling weight for each of the program's tests: `ctest -j` starts the costliest first.
+# A folder CTest has run before orders by its recorded times instead; a fresh one (CI's) has only these, and without
+# them the longest tests, defined last, would start last and run on alone at the end of the pass.
 function(gripperlab_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "ONE_PROCESS" "LABEL" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "ONE_PROCESS" "LABEL;COST" "")
   if(NOT arg_LABEL)
     set(arg_LABEL unit)
   endif()
+  if(NOT arg_COST)
+    set(arg_COST 0)
+  endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${GRIPPERLAB_UNITY} UNITY_BUILD_BATCH_SIZE 5)
   set_property(GLOBAL APPEND PROPERTY GRIPPERLAB_TESTS_${arg_LABEL} ${name})
   # The tests' own code at -O1 in Release: it only drives the libraries (at -O3), and compiles a third quicker.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
@@ -41,13 +49,13 @@ function(gripperlab_test name)
     set(shards 1)
   endif()
   if(shards EQUAL 0)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${arg_LABEL})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${arg_LABEL} COST ${arg_COST})
     return()
   endif()
   math(EXPR last "${shards} - 1")
   foreach(i RANGE ${last})
     add_test(NAME ${name}.shard-${i}-of-${shards} COMMAND ${name})
-    set_tests_properties(${name}.shard-${i}-of-${shards} PROPERTIES LABELS ${arg_LABEL} TIMEOUT 3600
+    set_tests_properties(${name}.shard-${i}-of-${shards} PROPERTIES LABELS ${arg_LABEL} COST ${arg_COST} TIMEOUT 3600
                          ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${i}")
   endforeach()
 endfunction()
@@ -77,7 +85,7 @@ gripperlab_test(geometry_tests LABEL unit
   geometry/detail/polygon_test.cpp)
 
 set(GRIPPERLAB_TEST_LIBS sim)
-gripperlab_test(sim_tests LABEL unit
+gripperlab_test(sim_tests LABEL unit COST 20
   sim/grasp_filter_test.cpp
   sim/grasp_planner_test.cpp
   sim/grasp_simulator_test.cpp
@@ -90,7 +98,7 @@ gripperlab_test(sim_tests LABEL unit
 
 # The intervals' coverage: thousands of index computations on synthetic records. Label `statistics`: the sanitizer
 # run leaves them out (the same code runs there in sim_tests).
-gripperlab_test(sim_statistics_tests LABEL statistics sim/quality_indices_coverage_test.cpp)
+gripperlab_test(sim_statistics_tests LABEL statistics COST 150 sim/quality_indices_coverage_test.cpp)
 
 # Tests of sim's Simbody internals include Simbody themselves.
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
@@ -126,7 +134,7 @@ gripperlab_test(report_tests LABEL integration
 
 find_package(SQLite3 REQUIRED)  # the tests that damage a results database's columns
 set(GRIPPERLAB_TEST_LIBS runner SQLite::SQLite3)
-gripperlab_test(runner_tests LABEL integration
+gripperlab_test(runner_tests LABEL integration COST 20
   runner/detail/yaml_map_test.cpp
   runner/detail/sweep_test.cpp
   runner/design_io_test.cpp
@@ -134,16 +142,16 @@ gripperlab_test(runner_tests LABEL integration
   runner/context_test.cpp
   runner/optimizer_test.cpp
   runner/experiment_test.cpp
-  runner/batch_test.cpp
-  runner/continuity_test.cpp)
-# Whole experiments in-process, sharing one simulated run (label e2e, one process).
-gripperlab_test(runner_e2e_tests LABEL e2e ONE_PROCESS runner/batch_e2e_test.cpp)
+  runner/batch_test.cpp)
+# Whole experiments in-process (label e2e, one process): batch_e2e_test.cpp's tests share one simulated run;
+# continuity_test.cpp simulates a slice and a grid of its own.
+gripperlab_test(runner_e2e_tests LABEL e2e COST 30 ONE_PROCESS runner/batch_e2e_test.cpp runner/continuity_test.cpp)
 add_dependencies(runner_e2e_tests gripperlab)
 # The tests that drive the gripperlab program as a user does, in processes of its own: its commands and exit codes,
 # kills at every write, full disks, outputs, a database at scale. Label `process`: they test what the program does
 # with files and signals, and run in Release; the sanitizer pass runs the code in-process (the unit and integration
 # tests, and the fuzz targets) instead of these whole runs again.
-gripperlab_test(runner_process_tests LABEL process
+gripperlab_test(runner_process_tests LABEL process COST 50
   runner/cli_test.cpp
   runner/exit_codes_test.cpp
   runner/kill_points_test.cpp
@@ -152,7 +160,7 @@ gripperlab_test(runner_process_tests LABEL process
   runner/results_scale_test.cpp)
 add_dependencies(runner_process_tests gripperlab)
 # A along a real slice (Fig. 15c at n = 500), simulated whole. Label `statistics`, with the intervals' coverage.
-gripperlab_test(sim_slice_tests LABEL statistics sim/pose_models_slice_test.cpp)
+gripperlab_test(sim_slice_tests LABEL statistics COST 200 sim/pose_models_slice_test.cpp)
 
 # Fuzzing: the targets (tests/fuzz/fuzz_targets.hpp) in a library; the suite runs each over its seeds and the inputs
 # that once crashed it, and with GRIPPERLAB_FUZZ each gets a libFuzzer program, fuzz_NAME (tests/fuzz/run_fuzzers.sh).
@@ -203,4 +211,4 @@ set_tests_properties(Slurm.ArrayOfShardsThenMergeEqualsOneRun PROPERTIES SKIP_RE
 add_test(NAME Report.QuickstartOpensInHeadlessChromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh $<TARGET_FILE:gripperlab> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Report.QuickstartOpensInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500
-                     LABELS e2e)
+                     LABELS e2e COST 30)

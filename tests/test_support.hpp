@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@
 #endif
 
 namespace glab::test {
+
+inline constexpr double kDeg = std::numbers::pi / 180;  // rad a degree
 
 // ../shared/objects/NAME, or an empty path (and the test skips, saying so) when the folder is absent.
 inline std::filesystem::path shared_object(const std::string& name) {

@@ -6,6 +6,8 @@
 # fuzz_regressions_test runs it from then on) and the script fails.
 #   usage: tests/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [SIMBODY_PREFIX]
 # FUZZ_TARGETS="mesh scene" runs only those targets; FUZZ_JOBS=N runs N at a time (default: one a core).
+# A new BUILD_DIR gets libFuzzer's whole instrumentation (GRIPPERLAB_FUZZ=ON, for long runs); a folder configured
+# with GRIPPERLAB_FUZZ already keeps its own (./setup.sh test runs the bounded pass in its sanitizer tree, EDGES).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$1
@@ -14,10 +16,13 @@ prefix=${3:-/opt/gripperlab/simbody}
 targets=(mesh design task scene experiment grasp_record gripper results_db)
 if [[ -n ${FUZZ_TARGETS:-} ]]; then read -r -a targets <<<"$FUZZ_TARGETS"; fi
 
-generator=()
+generator=() instrument=ON
 [[ -f $build/CMakeCache.txt ]] || generator=(-G Ninja)
-cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize -DGRIPPERLAB_FUZZ=ON \
-  -DGRIPPERLAB_SIMBODY_PREFIX="$prefix" >/dev/null
+if [[ -f $build/CMakeCache.txt ]] && grep -q -E '^GRIPPERLAB_FUZZ:[A-Z]*=(ON|EDGES)$' "$build/CMakeCache.txt"; then
+  instrument=$(sed -n -E 's/^GRIPPERLAB_FUZZ:[A-Z]*=//p' "$build/CMakeCache.txt")
+fi
+cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize \
+  -DGRIPPERLAB_FUZZ="$instrument" -DGRIPPERLAB_SIMBODY_PREFIX="$prefix" >/dev/null
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target write_seed_corpus "${targets[@]/#/fuzz_}"
 corpus="$build/fuzz-corpus"
 for t in "${targets[@]}"; do rm -rf "${corpus:?}/$t" "$build/fuzz-work/$t" "$build/fuzz-artifacts/$t-"*; done

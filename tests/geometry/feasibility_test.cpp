@@ -5,12 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "../test_support.hpp"
 #include "geometry/errors.hpp"
 
 namespace glab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using test::kDeg;
 
 TEST(Feasibility, RectangularSectionHasBhCubedOver12) {
   const FingerDesign d;

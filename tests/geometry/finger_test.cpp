@@ -10,10 +10,12 @@
 #include "geometry/errors.hpp"
 #include "geometry/mass_properties.hpp"
 
+#include "../test_support.hpp"
+
 namespace glab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using test::kDeg;
 
 double volume_of(const FingerDesign& d, double resolution = 2e-3) {
   const TriangleMesh m = make_finger_mesh(d, {resolution});
@@ -21,7 +23,7 @@ double volume_of(const FingerDesign& d, double resolution = 2e-3) {
   return signed_volume(m);
 }
 
-std::string error_of(const FingerDesign& d) {
+std::string finger_error_of(const FingerDesign& d) {
   try {
     validate(d);
   } catch (const InputError& e) {
@@ -101,7 +103,7 @@ TEST(Finger, RandomValidDesignsAreClosedAndOutward) {
     d.cut_depth = trial % 7 == 0 ? 0.0 : uniform(0, d.width);
     d.cut_angle = uniform(0, 179) * kDeg;
     d.cut_tilt = uniform(-90, 90) * kDeg;
-    if (!error_of(d).empty()) continue;
+    if (!finger_error_of(d).empty()) continue;
     ++valid;
     const TriangleMesh m = make_finger_mesh(d, {uniform(0.5e-3, 5e-3)});
     const EdgeCounts e = count_edges(m);
@@ -142,7 +144,7 @@ TEST(Finger, DesignsAtTheLeastSizeAreClosed) {
     d.cut_depth = trial % 4 < 2 ? uniform(0, d.width) : 0.0;
     d.cut_angle = uniform(0, 179) * kDeg;
     d.cut_tilt = uniform(-90, 90) * kDeg;
-    if (!error_of(d).empty()) continue;
+    if (!finger_error_of(d).empty()) continue;
     ++valid;
     const TriangleMesh m = make_finger_mesh(d, {uniform(0.2e-3, 2e-3)});
     ASSERT_TRUE(count_edges(m).closed_manifold()) << "trial " << trial;
@@ -170,39 +172,39 @@ TEST(Finger, FaceResolutionRefinesOnlyTheGraspingFace) {
 TEST(Finger, InvalidDesignsNameTheParameterValueAndRule) {
   FingerDesign d;
   d.tcp_offset = 0.12;
-  EXPECT_NE(error_of(d).find("tcp_offset = 0.12 m is not less than length = 0.1 m"), std::string::npos);
+  EXPECT_NE(finger_error_of(d).find("tcp_offset = 0.12 m is not less than length = 0.1 m"), std::string::npos);
   d = {};
   d.cut_depth = 0.03;
-  EXPECT_NE(error_of(d).find("cut_depth = 0.03 m"), std::string::npos);
+  EXPECT_NE(finger_error_of(d).find("cut_depth = 0.03 m"), std::string::npos);
   d = {};
   d.chamfer_depth = 0.5;  // the back is 12.5 mm at the tip and 13.5 mm at the apex; the cut is 15 mm deep
   d.chamfer_angle = 45 * kDeg;
   d.cut_depth = 0.015;
   d.cut_angle = 60 * kDeg;
   d.tcp_offset = 0.001;
-  const std::string wall = error_of(d);
+  const std::string wall = finger_error_of(d);
   EXPECT_NE(wall.find("cut_depth = 0.015 m with chamfer_depth = 0.5"), std::string::npos) << wall;
   EXPECT_NE(wall.find("after the chamfer"), std::string::npos) << wall;
   d = {};
   d.length = -0.1;
-  EXPECT_NE(error_of(d).find("length = -0.1 m is out of range; rule: 1 mm <= length"), std::string::npos);
+  EXPECT_NE(finger_error_of(d).find("length = -0.1 m is out of range; rule: 1 mm <= length"), std::string::npos);
   // Too small to print (and, below the weld tolerance, to mesh): refused with the rule, never an internal invariant.
   d = {};
   d.depth = 1e-10;
-  EXPECT_NE(error_of(d).find("depth = 1e-10 m is out of range; rule: 1 mm <= depth"), std::string::npos) << error_of(d);
+  EXPECT_NE(finger_error_of(d).find("depth = 1e-10 m is out of range; rule: 1 mm <= depth"), std::string::npos) << finger_error_of(d);
   d = {};
   d.width = 1e-300;  // once blamed on the chamfer
-  EXPECT_NE(error_of(d).find("width = 1e-300 m is out of range; rule: 1 mm <= width"), std::string::npos) << error_of(d);
+  EXPECT_NE(finger_error_of(d).find("width = 1e-300 m is out of range; rule: 1 mm <= width"), std::string::npos) << finger_error_of(d);
   d = {};
   d.cut_angle = 180 * kDeg;
-  EXPECT_NE(error_of(d).find("cut_angle = 180 deg"), std::string::npos);
+  EXPECT_NE(finger_error_of(d).find("cut_angle = 180 deg"), std::string::npos);
   d = {};
   d.force = std::nan("");
-  EXPECT_NE(error_of(d).find("force"), std::string::npos);
+  EXPECT_NE(finger_error_of(d).find("force"), std::string::npos);
   d = {};
   d.chamfer_depth = 1;
   d.chamfer_angle = 90 * kDeg;
-  EXPECT_NE(error_of(d).find("no material at the base"), std::string::npos);
+  EXPECT_NE(finger_error_of(d).find("no material at the base"), std::string::npos);
   EXPECT_THROW(make_finger_mesh(d), InputError);
 }
 

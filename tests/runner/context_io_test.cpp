@@ -17,7 +17,7 @@
 namespace glab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using test::kDeg;
 
 SceneObject box() { return test::scene_object("box"); }
 

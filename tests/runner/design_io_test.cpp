@@ -6,12 +6,14 @@
 
 #include "geometry/errors.hpp"
 
+#include "../test_support.hpp"
+
 namespace glab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using test::kDeg;
 
-std::string error_of(const std::string& yaml) {
+std::string design_error_of(const std::string& yaml) {
   try {
     parse_design_yaml(yaml, "d.yaml");
   } catch (const InputError& e) {
@@ -41,15 +43,15 @@ TEST(DesignIo, YamlRoundTrip) {
 }
 
 TEST(DesignIo, BadFilesNameFileLineKeyAndRule) {
-  EXPECT_NE(error_of("length: 0.1\nlenght: 0.2\n").find("d.yaml:2: unknown key 'lenght'"), std::string::npos);
-  EXPECT_NE(error_of("length: 0.1\nlenght: 0.2\n").find("did you mean 'length'"), std::string::npos);
-  EXPECT_NE(error_of("width: wide\n").find("d.yaml:1: key 'width': 'wide' is not a number"), std::string::npos);
-  EXPECT_NE(error_of("width: [1, 2]\n").find("key 'width'"), std::string::npos);
-  EXPECT_NE(error_of("length: [0.1\n").find("malformed YAML"), std::string::npos);
-  EXPECT_NE(error_of("").find("empty"), std::string::npos);
-  EXPECT_NE(error_of("- 1\n- 2\n").find("must be a map"), std::string::npos);
-  EXPECT_NE(error_of("length: 100\n").find("d.yaml: length = 100 m is out of range"), std::string::npos);
-  EXPECT_NE(error_of("tcp_offset: 0.3\n").find("tcp_offset = 0.3 m is not less than length"), std::string::npos);
+  EXPECT_NE(design_error_of("length: 0.1\nlenght: 0.2\n").find("d.yaml:2: unknown key 'lenght'"), std::string::npos);
+  EXPECT_NE(design_error_of("length: 0.1\nlenght: 0.2\n").find("did you mean 'length'"), std::string::npos);
+  EXPECT_NE(design_error_of("width: wide\n").find("d.yaml:1: key 'width': 'wide' is not a number"), std::string::npos);
+  EXPECT_NE(design_error_of("width: [1, 2]\n").find("key 'width'"), std::string::npos);
+  EXPECT_NE(design_error_of("length: [0.1\n").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(design_error_of("").find("empty"), std::string::npos);
+  EXPECT_NE(design_error_of("- 1\n- 2\n").find("must be a map"), std::string::npos);
+  EXPECT_NE(design_error_of("length: 100\n").find("d.yaml: length = 100 m is out of range"), std::string::npos);
+  EXPECT_NE(design_error_of("tcp_offset: 0.3\n").find("tcp_offset = 0.3 m is not less than length"), std::string::npos);
 }
 
 TEST(DesignIo, MissingFileIsAClearError) {
