@@ -22,7 +22,15 @@ void add_threads_option(CLI::App& cmd, int& threads) {
 
 void add_design_options(CLI::App& cmd, DesignSpec& args) {
   cmd.add_option("--design", args.file, "Design YAML (lengths in m, angles in degrees, force in N)");
-  cmd.add_option("--set", args.overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)");
+  cmd.add_option("--set", args.overrides, "Override a parameter: NAME=VALUE (repeatable; degrees for angles)")
+      ->each([](const std::string& assignment) {  // checked as it is read, so that its error names the option
+        FingerDesign scratch;
+        try {
+          apply_override(scratch, assignment);
+        } catch (const InputError& e) {
+          throw InputError(std::string("--set: ") + e.what());
+        }
+      });
 }
 
 int run_cli(int argc, char** argv) {

@@ -113,17 +113,17 @@ FingerDesign design_with_overrides(const std::string& file, const std::vector<st
 void apply_override(FingerDesign& design, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos)
-    throw InputError("--set '" + assignment + "': rule: NAME=VALUE, e.g. --set cut_depth=0.02");
+    throw InputError("'" + assignment + "': rule: NAME=VALUE, e.g. cut_depth=0.02");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   if (key == "name") {
     design.name = text;
     return;
   }
   const ParameterInfo* p = find_finger_parameter(key);
-  if (!p) throw InputError("--set: unknown parameter '" + key + "'; " + known_keys_hint(key));
+  if (!p) throw InputError("unknown parameter '" + key + "'; " + known_keys_hint(key));
   double number = 0;
   if (!parse_number(text, number))
-    throw InputError("--set " + key + ": '" + text + "' is not a number; rule: " +
+    throw InputError(key + ": '" + text + "' is not a number; rule: " +
                      (p->is_angle() ? "degrees" : "SI units (m, N)"));
   set_user_value(design, *p, number);
 }

@@ -17,7 +17,8 @@ namespace glab {
 FingerDesign load_design_file(const std::filesystem::path& path);
 FingerDesign parse_design_yaml(const std::string& text, const std::string& source);
 
-// "cut_angle=90" (degrees for angles). Throws InputError for an unknown name or a value that is not a number.
+// "cut_angle=90" (degrees for angles). Throws InputError for an unknown name or a value that is not a number, naming
+// the assignment; the caller adds where it came from (an option, a file's key).
 void apply_override(FingerDesign& design, const std::string& assignment);
 
 // A design file's design (the default design when `file` is empty) with the overrides applied in order; not

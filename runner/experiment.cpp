@@ -114,7 +114,7 @@ OptimizerSettings optimizer_settings(const StudyDef& st, std::size_t grasps) {
   std::string names;
   for (const auto& p : st.params) names += (names.empty() ? "" : ",") + p;
   OptimizerSettings os;
-  os.parameters = parse_parameter_list(names);
+  os.parameters = parse_parameter_list(names, "study '" + st.name + "': key 'params'");
   for (const auto& [name, b] : st.bounds) set_bounds(os.parameters, name, b.first, b.second, "bounds");
   os.seed_designs = st.seed_designs;
   os.starts = st.starts;
@@ -292,8 +292,13 @@ void parse_optimize(const StrictMap& s, StudyDef& st) {
     throw InputError(s.at("params") + ": key 'params': an empty list; rule: at least one finger parameter (or "
                      "leave the key out for cut_depth, cut_angle, cut_tilt)");
   if (st.params.empty()) st.params = {"cut_depth", "cut_angle", "cut_tilt"};
-  for (const auto& p : st.params)
+  for (std::size_t i = 0; i < st.params.size(); ++i) {
+    const std::string& p = st.params[i];
     if (!find_finger_parameter(p)) throw InputError(s.at("params") + ": key 'params': unknown parameter '" + p + "'");
+    if (std::find(st.params.begin(), st.params.begin() + static_cast<std::ptrdiff_t>(i), p) !=
+        st.params.begin() + static_cast<std::ptrdiff_t>(i))
+      throw InputError(s.at("params") + ": key 'params': '" + p + "' is listed twice; rule: each parameter once");
+  }
   if (s.has("bounds")) {
     const YAML::Node b = s.get("bounds");
     if (!b.IsMap()) throw InputError(s.at("bounds") + ": key 'bounds': rule: a map of parameter: [low, high]");
@@ -488,7 +493,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
     i = -1;
   }
   if (i < 0 || n < 1 || i >= n)
-    throw InputError("--shard '" + text + "': rule: I/N with 0 <= I < N, e.g. 0/4 (the first of four shards)");
+    throw InputError("'" + text + "': rule: I/N with 0 <= I < N, e.g. 0/4 (the first of four shards)");
   return {i, n};
 }
 

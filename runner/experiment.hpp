@@ -151,7 +151,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
 
 std::vector<Cell> expand_cells(const Experiment& e);
 
-// "I/N" with 0 <= I < N; throws InputError otherwise.
+// "I/N" with 0 <= I < N; throws InputError otherwise, naming the text (the caller adds where it came from).
 std::pair<int, int> parse_shard(const std::string& text);
 
 }  // namespace glab

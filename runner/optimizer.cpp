@@ -40,19 +40,23 @@ OptimizerMethod parse_method(const std::string& name, const std::string& where) 
   throw InputError(where + ": unknown method '" + name + "'; rule: one of " + names);
 }
 
-std::vector<OptimizedParameter> parse_parameter_list(const std::string& names) {
+std::vector<OptimizedParameter> parse_parameter_list(const std::string& names, const std::string& where) {
   std::vector<OptimizedParameter> out;
   std::stringstream in(names);
   std::string name;
   while (std::getline(in, name, ',')) {
     if (name.empty()) continue;
     const ParameterInfo* p = find_finger_parameter(name);
-    if (!p) throw InputError("--params: unknown parameter '" + name + "' (see `gripperlab finger --help`)");
+    if (!p) {
+      std::string all;
+      for (const ParameterInfo& q : finger_parameters()) all += (all.empty() ? "" : ", ") + std::string(q.name);
+      throw InputError(where + ": unknown parameter '" + name + "'; rule: one of " + all);
+    }
     for (const auto& q : out)
-      if (q.info == p) throw InputError("--params: '" + name + "' is listed twice");
+      if (q.info == p) throw InputError(where + ": '" + name + "' is listed twice; rule: each parameter once");
     out.push_back({p, p->search_min, p->search_max});
   }
-  if (out.empty()) throw InputError("--params: name at least one parameter, e.g. cut_depth,cut_angle,cut_tilt");
+  if (out.empty()) throw InputError(where + ": no parameter; rule: at least one, e.g. cut_depth,cut_angle,cut_tilt");
   return out;
 }
 

@@ -31,8 +31,9 @@ struct OptimizedParameter {
   const ParameterInfo* info = nullptr;
   double low = 0, high = 0;  // SI bounds
 };
-// "cut_depth,cut_angle,cut_tilt" with the Table 1 bounds. Throws InputError for an unknown or repeated name.
-std::vector<OptimizedParameter> parse_parameter_list(const std::string& names);
+// "cut_depth,cut_angle,cut_tilt" with the Table 1 bounds. Throws InputError for an unknown or repeated name, or an
+// empty list, its message opening with `where` (the option or the file and key the list came from).
+std::vector<OptimizedParameter> parse_parameter_list(const std::string& names, const std::string& where);
 
 // Searches `name` between low and high, given in user units (degrees for angles). Throws InputError, its message
 // starting with `where`, when `name` is not among the parameters.

@@ -38,11 +38,11 @@ struct OptimizeArgs {
 };
 
 void run(OptimizeArgs args) {
+  args.optimizer.parameters = parse_parameter_list(args.params, "--params");  // the options first, then the work
   const LoadedContext ctx = load_context(args.context);
   for (const std::string& w : nominal_clearance_warnings(ctx)) std::cerr << "warning: " << w << "\n";
   EvaluationSettings es = evaluation_settings(args.evaluation);
   es.robustness = es.weights.R > 0;  // the perturbed round only when R counts: it is a quarter of the cost
-  args.optimizer.parameters = parse_parameter_list(args.params);
   for (const std::string& b : args.bounds) {
     const auto eq = b.find('='), colon = b.find(':');
     if (eq == std::string::npos || colon == std::string::npos || colon < eq)

@@ -97,7 +97,11 @@ int run(const RunArgs& args) {
   BatchOptions o;
   o.out = args.out.empty() ? std::filesystem::path("out") / e.name : std::filesystem::path(args.out);
   o.threads = args.threads;
-  std::tie(o.shard_index, o.shard_count) = parse_shard(args.shard);
+  try {
+    std::tie(o.shard_index, o.shard_count) = parse_shard(args.shard);
+  } catch (const InputError& error) {
+    throw InputError(std::string("--shard ") + error.what());
+  }
   if (args.dry_run) {
     std::cout << describe_batch(e, o);
     return kExitOk;

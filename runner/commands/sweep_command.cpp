@@ -26,11 +26,17 @@ struct SweepArgs {
 };
 
 void run(const SweepArgs& args) {
+  if (args.axes.empty() || args.axes.size() > 2) throw InputError("--offset: give one or two axes");
+  std::vector<OffsetAxis> axes;  // the options first, then the work
+  for (const auto& t : args.axes) {
+    try {
+      axes.push_back(parse_offset_axis(t));
+    } catch (const InputError& e) {
+      throw InputError(std::string("--offset ") + e.what());
+    }
+  }
   const LoadedContext ctx = load_context(args.context);
   for (const std::string& w : nominal_clearance_warnings(ctx)) std::cerr << "warning: " << w << "\n";
-  if (args.axes.empty() || args.axes.size() > 2) throw InputError("--offset: give one or two axes");
-  std::vector<OffsetAxis> axes;
-  for (const auto& t : args.axes) axes.push_back(parse_offset_axis(t));
   Progress progress("swept grasps");
   const SweepResult r = run_sweep(ctx, axes, resolve_threads(args.threads),
                                   [&](std::size_t done, std::size_t total) { progress(done, total); });

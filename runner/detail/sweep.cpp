@@ -36,20 +36,20 @@ OffsetAxis parse_offset_axis(const std::string& text) {
   for (std::size_t at; (at = text.find(':', start)) != std::string::npos; start = at + 1)
     parts.push_back(text.substr(start, at - start));
   parts.push_back(text.substr(start));
-  if (parts.size() != 4) throw InputError("--offset '" + text + "': expected NAME:FROM:TO:STEP, e.g. x:0:0.035:0.001");
+  if (parts.size() != 4) throw InputError("'" + text + "': expected NAME:FROM:TO:STEP, e.g. x:0:0.035:0.001");
   a.axis = parts[0];
   if (a.axis != "x" && a.axis != "y" && a.axis != "z" && a.axis != "roll" && a.axis != "yaw")
-    throw InputError("--offset '" + text + "': unknown axis '" + a.axis + "' (x, y, z in m; roll, yaw in degrees)");
+    throw InputError("'" + text + "': unknown axis '" + a.axis + "' (x, y, z in m; roll, yaw in degrees)");
   double* v[3] = {&a.from, &a.to, &a.step};
   for (std::size_t i = 0; i < 3; ++i) {
     char* end = nullptr;
     *v[i] = std::strtod(parts[i + 1].c_str(), &end);
     if (parts[i + 1].empty() || *end != '\0' || !std::isfinite(*v[i]))
-      throw InputError("--offset '" + text + "': '" + parts[i + 1] + "' is not a number");
+      throw InputError("'" + text + "': '" + parts[i + 1] + "' is not a number");
   }
-  if (!(a.step > 0)) throw InputError("--offset '" + text + "': the step must be > 0");
-  if (a.to < a.from) throw InputError("--offset '" + text + "': TO must not be below FROM");
-  if ((a.to - a.from) / a.step > 100000) throw InputError("--offset '" + text + "': more than 100,000 steps");
+  if (!(a.step > 0)) throw InputError("'" + text + "': the step must be > 0");
+  if (a.to < a.from) throw InputError("'" + text + "': TO must not be below FROM");
+  if ((a.to - a.from) / a.step > 100000) throw InputError("'" + text + "': more than 100,000 steps");
   return a;
 }
 

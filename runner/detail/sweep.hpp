@@ -20,7 +20,7 @@
 
 namespace glab {
 
-// "NAME:FROM:TO:STEP"; throws InputError naming the text and the rule.
+// "NAME:FROM:TO:STEP"; throws InputError naming the text and the rule (the caller adds where it came from).
 OffsetAxis parse_offset_axis(const std::string& text);
 
 struct SweepResult {

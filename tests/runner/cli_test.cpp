@@ -99,7 +99,9 @@ TEST(Cli, BadInputIsOneLineOnStderrAndNonZeroExit) {
   std::ofstream(dir / "bad.yaml") << "length: 0.1\ncut_dpeth: 0.01\n";
   const std::pair<std::string, std::string> cases[] = {
       {"finger --set tcp_offset=0.2", "tcp_offset = 0.2 m is not less than length"},
-      {"finger --set nonsense=1", "unknown parameter 'nonsense'"},
+      {"finger --set nonsense=1", "--set: unknown parameter 'nonsense'"},
+      {"finger --set cut_depth=deep", "--set: cut_depth: 'deep' is not a number"},
+      {"optimize --object box --params cut_depth,cut_depth", "--params: 'cut_depth' is listed twice"},
       {"finger --design " + (dir / "bad.yaml").string(), "bad.yaml:2: unknown key 'cut_dpeth'"},
       {"mesh-info /nonexistent/part.stl", "/nonexistent/part.stl: no such file"},
       {"mesh-info rotorcap --unit feet", "--unit 'feet'"},

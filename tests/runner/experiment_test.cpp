@@ -121,6 +121,10 @@ TEST(Experiment, MalformedFilesNameTheFileLineKeyAndRule) {
             "objects: [box], tasks: [all], designs: [flat], params: [], seed_designs: 4"),
        {"test.yaml:19:", "'params'", "at least one"}},
       {with("cut_angle: 75,", "cut_angle: 200,"), {"test.yaml:12:", "design 'cut'", "cut_angle"}},
+      {with("cut_angle: 75,", "cut_angle: wide,"), {"test.yaml:12:", "design 'cut'", "cut_angle: 'wide' is not a number"}},
+      {with("objects: [box], tasks: [all], designs: [flat], seed_designs: 4",
+            "objects: [box], tasks: [all], designs: [flat], params: [cut_depth, cut_depth], seed_designs: 4"),
+       {"test.yaml:19:", "'cut_depth' is listed twice", "each parameter once"}},
       {with("{object: box}", "{object: meshes/missing.stl}"), {"test.yaml:5:", "no such file", "missing.stl"}},
       {with("flat: {}", "flat: {molded: true}"), {"test.yaml:16:", "molded", "plain designs"}},
       {with("name: matrix", "name: two words"), {"test.yaml:1:", "name 'two words'", "rule:"}},
@@ -141,6 +145,7 @@ TEST(Experiment, MalformedFilesNameTheFileLineKeyAndRule) {
     ASSERT_FALSE(err.empty()) << c.text;
     EXPECT_EQ(err.find('\n'), std::string::npos) << err;
     for (const std::string& part : c.expected) EXPECT_NE(err.find(part), std::string::npos) << part << " in: " << err;
+    EXPECT_EQ(err.find("--"), std::string::npos) << "a command-line option named in a file's error: " << err;
   }
   const std::string missing = test::error_of([] { load_experiment("/nonexistent/exp.yaml"); });
   EXPECT_NE(missing.find("/nonexistent/exp.yaml: cannot open the experiment file"), std::string::npos) << missing;

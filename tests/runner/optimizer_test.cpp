@@ -24,7 +24,7 @@ std::pair<double, double> normalised(const FingerDesign& d, const std::vector<Op
 // Settings over cut_angle and cut_tilt.
 OptimizerSettings two_parameters(int seed_designs, int starts, int max_evaluations) {
   OptimizerSettings s;
-  s.parameters = parse_parameter_list("cut_angle,cut_tilt");
+  s.parameters = parse_parameter_list("cut_angle,cut_tilt", "test");
   s.seed_designs = seed_designs;
   s.starts = starts;
   s.max_evaluations = max_evaluations;
@@ -72,7 +72,7 @@ TEST(Optimizer, ClimbsToTheOptimumWithinBoundsAndRecordsEveryEvaluation) {
 
 TEST(Optimizer, SeedsWithoutSuccessAreNotStartsAndInvalidDesignsScoreZeroWithTheirReason) {
   OptimizerSettings s;
-  s.parameters = parse_parameter_list("tcp_offset");  // Table 1 allows up to 0.2 m; the default finger is 0.1 long
+  s.parameters = parse_parameter_list("tcp_offset", "test");  // Table 1 allows up to 0.2 m; the default finger is 0.1 long
   s.seed_designs = 6;
   s.max_evaluations = 10;
   int calls = 0;
@@ -269,7 +269,7 @@ TEST(Optimizer, MethodsAreNamedAndBobyqaNeedsTwoParameters) {
             std::string::npos)
       << message;
   OptimizerSettings s;
-  s.parameters = parse_parameter_list("cut_depth");
+  s.parameters = parse_parameter_list("cut_depth", "test");
   s.method = OptimizerMethod::bobyqa;
   EXPECT_THROW(optimize_design(FingerDesign{}, s, [](const FingerDesign&, std::size_t) { return DesignScore{}; }),
                InputError);
@@ -279,7 +279,7 @@ TEST(Optimizer, MethodsAreNamedAndBobyqaNeedsTwoParameters) {
 // the check's reason. And when every evaluated Q is 0, the best is a valid design, never an invalid one.
 TEST(Optimizer, TheGrippersCheckMakesDesignsInvalidAndTheBestIsAlwaysValid) {
   OptimizerSettings s;
-  s.parameters = parse_parameter_list("stroke");  // Table 1: 0 to 0.05 m
+  s.parameters = parse_parameter_list("stroke", "test");  // Table 1: 0 to 0.05 m
   s.seed_designs = 6;
   s.max_evaluations = 8;
   s.check = [](const FingerDesign& d) {
@@ -308,7 +308,7 @@ TEST(Optimizer, TheGrippersCheckMakesDesignsInvalidAndTheBestIsAlwaysValid) {
 
 // --bounds may reach where designs turn invalid (Q 0) but not past what the parameter can physically be.
 TEST(Optimizer, BoundsOutsideWhatAParameterCanBeAreRefused) {
-  std::vector<OptimizedParameter> p = parse_parameter_list("length,cut_angle");
+  std::vector<OptimizedParameter> p = parse_parameter_list("length,cut_angle", "test");
   const std::string err = test::error_of([&] { set_bounds(p, "length", -1, 0.1, "--bounds length=-1:0.1"); });
   EXPECT_NE(err.find("--bounds length=-1:0.1: length = -1"), std::string::npos) << err;
   EXPECT_NE(err.find("1 mm <= length <= 1 m"), std::string::npos) << err;
@@ -318,10 +318,16 @@ TEST(Optimizer, BoundsOutsideWhatAParameterCanBeAreRefused) {
 }
 
 TEST(Optimizer, ParameterListsAreCheckedByName) {
-  EXPECT_EQ(parse_parameter_list("cut_depth,cut_angle,cut_tilt").size(), 3u);
-  EXPECT_THROW(parse_parameter_list("cut_depht"), InputError);
-  EXPECT_THROW(parse_parameter_list("cut_depth,cut_depth"), InputError);
-  EXPECT_THROW(parse_parameter_list(""), InputError);
+  EXPECT_EQ(parse_parameter_list("cut_depth,cut_angle,cut_tilt", "list").size(), 3u);
+  // Each error opens with where the list came from, names the value and the rule.
+  const auto error = [](const std::string& names) {
+    return test::error_of([&] { parse_parameter_list(names, "exp.yaml:4: key 'params'"); });
+  };
+  EXPECT_EQ(error("cut_depht").rfind("exp.yaml:4: key 'params': unknown parameter 'cut_depht'; rule: one of ", 0), 0u)
+      << error("cut_depht");
+  EXPECT_NE(error("cut_depht").find("cut_depth"), std::string::npos);
+  EXPECT_EQ(error("cut_depth,cut_depth"), "exp.yaml:4: key 'params': 'cut_depth' is listed twice; rule: each parameter once");
+  EXPECT_EQ(error("").rfind("exp.yaml:4: key 'params': no parameter; rule: at least one", 0), 0u) << error("");
 }
 
 }  // namespace
