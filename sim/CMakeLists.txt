@@ -16,13 +16,15 @@ add_library(sim
   grasp_simulator.cpp
   detail/contact_geometry.cpp
   detail/contact_forces.cpp
+  detail/contact_forces_implicit.cpp
   detail/gripper_forces.cpp
   detail/grasp_system.cpp
   detail/keyframe_recorder.cpp
   detail/grasp_outcome.cpp
   detail/kinematic_moves.cpp
   detail/step_loop.cpp
-  detail/semi_explicit_euler.cpp)
+  detail/semi_explicit_euler.cpp
+  detail/implicit_forces.cpp)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC geometry PRIVATE Qhull::qhull_r SimTKsimbody SimTKmath SimTKcommon Threads::Threads
                       gripperlab_warnings)

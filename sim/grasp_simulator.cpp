@@ -111,13 +111,15 @@ void skip_free_close(GraspSystem& sys, StepLoop& loop, ServoCommand& cmd, const 
 // runs out; false when a guard ended the run.
 bool close_fingers(GraspSystem& sys, StepLoop& loop, const ServoCommand& cmd) {
   const SimulationSettings& set = sys.model.settings;
+  // Stopped: both fingers slower than 1 mm/s for 5 ms (counted in steps, so that no rounding of times decides it).
+  const int still_steps = std::max(1, static_cast<int>(std::lround(5e-3 / set.step)));
   int still = 0;
   return loop.run_until(cmd.close_start + set.close_time, [&] {
     const SimTK::State& s = loop.now();
     const bool stopped = std::abs(sys.finger_u(s, 0)) < 1e-3 && std::abs(sys.finger_u(s, 1)) < 1e-3 &&
                          s.getTime() > cmd.close_start + 0.02;
     still = stopped ? still + 1 : 0;
-    return set.early_stop && still >= 10;
+    return set.early_stop && still >= still_steps;
   });
 }
 

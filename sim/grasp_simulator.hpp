@@ -32,6 +32,16 @@ enum class Stepper { direct, simbody_integrator };
 struct SimulationSettings {
   double step = 0.5e-3;           // s
   Stepper stepper = Stepper::direct;
+  // Off (the default): Simbody's semi-explicit Euler, split into sub-steps where the contact is too stiff for the
+  // step. On: the contact's and the fingers' stiffness and damping taken linearly implicitly
+  // (sim/detail/implicit_forces.hpp), no sub-steps, except at impacts (impact_speed), which are stepped explicitly.
+  // Needs the direct stepper. docs/physics.md gives its stability argument and how far its outcomes are from the
+  // explicit step's (not yet close enough to be the default).
+  bool implicit = false;
+  double impact_speed = 0.02;     // m/s: with `implicit`, a step that starts with a touching point approaching faster
+                                  // (or one about to touch) is an impact, taken explicitly so that the contact law,
+                                  // resolved in sub-steps, sets its restitution
+  double explicit_step = 0.5e-3;  // s: the longest explicit piece of a step; the servo gains are set for it
   double settle_time = 0.0;       // s at rest before the approach (the reference script: 0.05)
   double standoff = 0.3;          // m back along the approach where the path starts
   double approach_speed = 0.24;   // m/s, the robot's

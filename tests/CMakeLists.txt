@@ -108,6 +108,7 @@ gripperlab_test(sim_statistics_tests LABEL statistics COST 150 sim/quality_indic
 set(GRIPPERLAB_TEST_LIBS sim SimTKsimbody SimTKmath SimTKcommon)
 gripperlab_test(sim_simbody_tests LABEL unit
   sim/detail/semi_explicit_euler_test.cpp
+  sim/detail/implicit_forces_test.cpp
   sim/detail/contact_law_test.cpp
   sim/detail/gripper_forces_test.cpp
   sim/detail/kinematic_moves_test.cpp

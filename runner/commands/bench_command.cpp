@@ -32,7 +32,17 @@ struct BenchArgs {
   std::string scenario = "all";
   std::string mujoco, ode;
   bool verbose = false;
+  double implicit_step = 0;  // s; 0: the default explicit step
 };
+
+// The settings a scenario runs with: its own, or with --implicit-step the linearly implicit step at that step.
+SimulationSettings bench_settings(SimulationSettings s, const BenchArgs& args) {
+  if (args.implicit_step > 0) {
+    s.implicit = true;
+    s.step = args.implicit_step;
+  }
+  return s;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -118,14 +128,15 @@ void run(const BenchArgs& args) {
   // Each scenario's simulator is built (its fields computed) only when it runs.
   const ReferenceSetup ref = reference_setup();
   std::optional<GraspSimulator> ref_sim, rotorcap_sim;
-  if (reference) ref_sim.emplace(ref.scene, ref.gripper, ref.settings, 10);
+  if (reference) ref_sim.emplace(ref.scene, ref.gripper, bench_settings(ref.settings, args), 10);
   const RotorcapSideSetup setup = rotorcap_side_setup();
   GraspPlan plan;
   if (rotorcap) {
     PlannerSettings ps;
     ps.target_count = static_cast<std::size_t>(args.grasps);
     plan = plan_grasps(setup.scene, setup.gripper, setup.task, ps);
-    rotorcap_sim.emplace(setup.scene, setup.gripper, SimulationSettings{}, setup.task.interference_limit);
+    rotorcap_sim.emplace(setup.scene, setup.gripper, bench_settings(SimulationSettings{}, args),
+                         setup.task.interference_limit);
   }
   const std::vector<std::pair<const char*, std::string>> peers = {{"mujoco", args.mujoco}, {"ode", args.ode}};
   std::vector<std::vector<GraspRecord>> ref_batches, rotorcap_batches;
@@ -219,6 +230,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--mujoco", args->mujoco, "The MuJoCo peer program (grasp_mj) to run on the reference batch");
   cmd->add_option("--ode", args->ode, "The ODE peer program (grasp_ode) to run on the reference batch");
   cmd->add_flag("--verbose", args->verbose, "One line per grasp");
+  cmd->add_option("--implicit-step", args->implicit_step,
+                  "Run ours with the linearly implicit step at this step (s), instead of the explicit 0.5 ms step")
+      ->check(CLI::Range(1e-5, 5e-3));
   cmd->callback([args] { run(*args); });
 }
 

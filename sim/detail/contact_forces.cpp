@@ -199,6 +199,7 @@ void ContactForces::evaluate(const SimTK::State& state, SimTK::Vector_<SimTK::Sp
                          std::memcmp(X_W_committed_.data(), X_W_.data(), X_W_.size() * sizeof(SimTK::Transform)) == 0;
   body_stiffness_.assign(bodies_.size(), 0.0);
   body_turn_rate_.assign(bodies_.size(), 0.0);
+  approach_speed_ = 0;
   for (std::size_t pi = 0; pi < pairs_.size(); ++pi) {
     const Pair& pair = pairs_[pi];
     pair.touching = false;
@@ -251,11 +252,21 @@ ContactForces::SideMotion ContactForces::side_motion(const Side& s, bool at_comm
   return k;
 }
 
+// A point d >= 0 from contact that closes it within impact_horizon_ at its present speed is an impact to come.
+void ContactForces::predict_impact(const SideMotion& k, const SimTK::Vec3& p, const SimTK::Vec3& outward,
+                                   double d) const {
+  const double g = outward.norm();
+  if (!(g > 0)) return;
+  const double closing = -SimTK::dot(k.v_rel0 + SimTK::cross(k.w_rel, p), outward) / g;
+  if (closing * impact_horizon_ > d) approach_speed_ = std::max(approach_speed_, closing);
+}
+
 // One side of a pair: the points of `s.from` in the other body, each through the contact law (contact_law.hpp).
 void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, double share, bool at_commit,
                                   SimTK::Vector_<SimTK::SpatialVec>* body_forces,
                                   std::vector<ContactSample>* samples) const {
   const ContactMaterial& m = pair.material;
+  s.implicit_touched = false;
   if (s.skin.empty()) return;
   const Body& A = bodies_[s.from];
   const bool on_table = s.into == kTable;
@@ -269,6 +280,15 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
   // that sum minus o_A x force: one cross product a point fewer).
   SimTK::Vec3 force_a(0), moment_b(0);
   const bool full_pass = !s.active_valid || travel_bound(X_BA, s.X_BA_active, ga) > 0.5 * kActiveMargin;
+  if (implicit_h_ > 0) {
+    s.implicit_q.setZero();
+    s.implicit_b.setZero();
+    s.implicit_b0 = 0;
+    s.implicit_b1.setZero();
+    s.implicit_b2.setZero();
+    s.implicit_X_WB = X_WB;
+    s.implicit_X_BA = X_BA;
+  }
   if (full_pass) {
     s.full_pass_uncommitted = true;
     s.active.clear();
@@ -279,10 +299,10 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
     const SimTK::Vec3 p = X_BA * to_simtk(ga.points[i]);
     SimTK::Vec3 n(0, 0, 1);  // from B into A
     double d;
+    Eigen::Vector3d grad = Eigen::Vector3d::Zero();
     if (on_table) {
       d = box_distance(p, table_half_, &n);
     } else {
-      Eigen::Vector3d grad;
       d = k.gb->field->distance(to_eigen(p), &grad);
       if (d < 0) {
         const double g = grad.norm();
@@ -293,6 +313,7 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
     if (full_pass && d < kActiveMargin) s.active.push_back(i);
     if (d >= 0) {
       s.proposed_stuck[i] = 0;
+      if (impact_horizon_ > 0 && d < kActiveMargin) predict_impact(k, p, on_table ? n : to_simtk(grad), d);
       continue;
     }
     const double depth = -d;
@@ -303,7 +324,10 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
     pair.touching = true;
     pair.depth = std::max(pair.depth, depth);
     const SimTK::Vec3 v_rel = k.v_rel0 + SimTK::cross(k.w_rel, p);
-    const PointContact c = point_contact(m, w, depth, p, n, v_rel, s.stuck[i] ? to_simtk(s.anchor[i]) : p);
+    approach_speed_ = std::max(approach_speed_, -SimTK::dot(v_rel, n));
+    const PointContact c =
+        point_contact(m, w, depth, p, n, v_rel, s.stuck[i] ? to_simtk(s.anchor[i]) : p, implicit_h_ > 0);
+    if (implicit_h_ > 0) add_point_terms(s, implicit_h_, p, n, v_rel, c);
     const double k_n = c.normal_stiffness;
     body_stiffness_[static_cast<std::size_t>(s.from)] += k_n;
     if (!on_table) body_stiffness_[static_cast<std::size_t>(s.into)] += k_n;
@@ -325,6 +349,7 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
       samples->push_back({pi, s.from, s.into, to_eigen(X_WB * p), to_eigen(X_WB.R() * n),
                           to_eigen(X_WB.R() * f)});
   }
+  if (s.implicit_touched) finish_side_terms(s);
   if (body_forces) {
     const SimTK::Vec3 force_W = X_WB.R() * force_a;
     const SimTK::Vec3 torque_a = moment_b - SimTK::cross(o_A, force_a);  // about A's origin

@@ -19,6 +19,8 @@
 
 #include <Simbody.h>
 
+#include <Eigen/Core>
+
 #include <memory>
 #include <vector>
 
@@ -26,6 +28,8 @@
 #include "sim/detail/contact_geometry.hpp"
 
 namespace glab {
+
+struct PointContact;
 
 class ContactForces : public SimTK::Force::Custom::Implementation {
  public:
@@ -71,6 +75,27 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   // while sqrt of it times h stays well below 2. Conforming contact (a molded finger) can exceed that at the usual
   // step; the simulator then sub-steps.
   double stiffness_rate() const { return stiffness_rate_; }
+  // The fastest approach at the last evaluation (m/s, 0 when nothing approaches) of a touching point, or of one
+  // that would touch within `horizon` (s) at its present speed: an impact, now or within the next step.
+  double approach_speed() const { return approach_speed_; }
+  void set_impact_horizon(double horizon) { impact_horizon_ = horizon; }
+
+  // The linearly implicit step (implicit_forces.hpp). With h > 0 each force evaluation also sums, per side, its
+  // points' derivatives (contact_law.hpp: df = -K dx - C dv at p) as Q = sum S^T (h C + h^2 K) S and
+  // b = sum S^T h^2 K v_rel, S(p) = [-[p]x  I] taking a spatial velocity about B's origin to the velocity at p; 0
+  // turns it off (the forces are the same either way).
+  void set_implicit_step(double h) { implicit_h_ = h; }
+  // The speeds the last evaluation's implicit terms involve (of the bodies on touching sides, prescribed or not):
+  // `mark[u]` is set for each.
+  void mark_implicit_speeds(const SimTK::State& s, std::vector<char>& mark) const;
+  // Adds the last evaluation's terms to the step's system, (M + h C + h^2 K) du = rhs, in the speeds `index_of_u`
+  // numbers (-1: not solved for, as the prescribed): `A` += G^T Q G and `rhs` -= G^T (Q G (h udot) + b), G a side's
+  // relative spatial velocity from the speeds. `s` is the evaluated state.
+  void add_implicit_terms(const SimTK::State& s, double h, const double* udot, const std::vector<int>& index_of_u,
+                          Eigen::MatrixXd& A, Eigen::VectorXd& rhs) const;
+  // M's block of the speeds `index_of_u` numbers, added to `A`: the sum over the bodies of J^T Phi J, Phi a body's
+  // spatial inertia about its origin in W. Every body of the system is a contact body.
+  void add_mass(const SimTK::State& s, const std::vector<int>& index_of_u, Eigen::MatrixXd& A) const;
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -103,6 +128,16 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     mutable bool active_valid = false;
     mutable bool full_pass_uncommitted = false;  // proposals were made for the whole skin since the last commit
     std::vector<char> mark;                     // scratch for skin rebuilds, one per point
+    // The implicit step's sums at the last evaluation (set_implicit_step), in B's frame about B's origin.
+    // Q's part from the points' isotropic tangential terms b I, kept as sum b, sum b p, sum b p p^T (S^T S is
+    // [[|p|^2 I - p p^T, [p]x], [-[p]x, I]]) and added to implicit_q when the side is assembled.
+    mutable double implicit_b0 = 0;
+    mutable Eigen::Vector3d implicit_b1;
+    mutable Eigen::Matrix3d implicit_b2;
+    mutable Eigen::Matrix<double, 6, 6> implicit_q;
+    mutable Eigen::Matrix<double, 6, 1> implicit_b;
+    mutable SimTK::Transform implicit_X_WB, implicit_X_BA;
+    mutable bool implicit_touched = false;
   };
   struct Pair {
     ContactMaterial material;
@@ -122,6 +157,10 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
     const ContactGeometry* gb = nullptr;  // B's geometry; null for the table
   };
   SideMotion side_motion(const Side& side, bool at_commit) const;
+  void predict_impact(const SideMotion& k, const SimTK::Vec3& p, const SimTK::Vec3& outward, double d) const;
+  static void add_point_terms(const Side& side, double h, const SimTK::Vec3& p, const SimTK::Vec3& n,
+                              const SimTK::Vec3& v_rel, const PointContact& c);
+  static void finish_side_terms(const Side& side);
   void evaluate_side(int pair_index, const Pair& pair, const Side& side, double share, bool at_commit,
                      SimTK::Vector_<SimTK::SpatialVec>* body_forces, std::vector<ContactSample>* samples) const;
   void refresh_skin(Side& side) { refresh_skin(side, relative_pose(side)); }  // at the loaded poses
@@ -146,9 +185,21 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   mutable std::vector<SimTK::SpatialVec> V_W_;
   mutable double max_depth_ = 0;
   mutable double stiffness_rate_ = 0;
+  mutable double approach_speed_ = 0;
+  double impact_horizon_ = 0;
   mutable std::vector<double> body_stiffness_;  // N/m, at the last evaluation
   mutable std::vector<double> body_turn_rate_;  // 1/s^2: rotational stiffness through the inverse inertia
   mutable int deepest_pair_ = -1;
+  double implicit_h_ = 0;
+  // Each body's frame Jacobian ([w; v] of its origin in W) on the speeds it depends on. The grasp systems' bodies
+  // hang from the ground by free mobilizers (whose speeds are in the ground's axes), translations and sliders on
+  // them, or welds: no rotation in any chain, so their Jacobians do not change with the state and are taken once.
+  struct BodyJacobian {
+    std::vector<int> u;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J;
+  };
+  void find_jacobians(const SimTK::State& s) const;
+  mutable std::vector<BodyJacobian> jacobians_;
 };
 
 }  // namespace glab

@@ -87,7 +87,8 @@ GraspSystem::GraspSystem(const GraspModel& m, const Eigen::Isometry3d& X_WG, con
   const FingerDesign& design = model.gripper.design;
   s_min = design.min_opening() / 2;
   s_max = design.max_opening() / 2;
-  SimTK::Force::Custom servo(forces, new FingerServo(right, left, design.force, command, s_min, s_max));
+  servo = new FingerServo(right, left, design.force, command, s_min, s_max);
+  SimTK::Force::Custom servo_force(forces, servo);
   add_contact();
 }
 

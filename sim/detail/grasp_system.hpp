@@ -102,6 +102,7 @@ class GraspSystem {
   SimTK::MobilizedBody::Slider right, left;
   double s_min = 0, s_max = 0;  // the sliders' stops (m)
   ContactForces* contact = nullptr;  // owned by `forces`
+  FingerServo* servo = nullptr;      // owned by `forces`
   int b_target = -1, b_right = -1, b_left = -1;  // contact body handles
   GraspPairs pairs;
 

@@ -63,14 +63,35 @@ void ServoCommand::target_at(double t, double& position, double& velocity) const
   }
 }
 
-// Gains for a 0.05 kg finger and 0.5 ms explicit steps: Kv h / m = 0.4, Kp h^2 / m = 0.05.
+// Gains for a 0.05 kg finger. The implicit step takes them at any step (docs/physics.md); the explicit one needs
+// Kv h / m and Kp h^2 / m well inside its bounds (2 and 4): 0.4 and 0.05 at 0.5 ms.
+namespace {
+constexpr double kKp = 1e4, kKv = 40;        // N/m, N s/m
+constexpr double kStopK = 1e5, kStopD = 1.0;  // N/m, s/m
+}  // namespace
+
 double finger_servo_force(double target, double target_v, double q, double u, double limit) {
-  constexpr double kKp = 1e4, kKv = 40;  // N/m, N s/m
   return std::clamp(kKp * (target - q) + kKv * (target_v - u), -limit, limit);
 }
 
+void finger_servo_derivatives(double target, double target_v, double q, double u, double limit, double& k, double& c) {
+  const double raw = kKp * (target - q) + kKv * (target_v - u);
+  const bool free = -limit < raw && raw < limit;
+  k = free ? kKp : 0;
+  c = free ? kKv : 0;
+}
+
+void finger_stop_derivatives(double q, double u, double s_min, double s_max, double& k, double& c) {
+  k = c = 0;
+  const double x = q > s_max ? q - s_max : q < s_min ? q - s_min : 0;
+  const double sign = x > 0 ? 1 : -1;
+  // Beyond a bound f = -k x (1 + sign d u) while that pushes back, else 0.
+  if (x == 0 || !(1 + sign * kStopD * u > 0)) return;
+  k = kStopK * (1 + sign * kStopD * u);
+  c = kStopK * x * sign * kStopD;
+}
+
 double finger_stop_force(double q, double u, double s_min, double s_max) {
-  constexpr double kStopK = 1e5, kStopD = 1.0;  // N/m, s/m
   if (q > s_max) {
     const double x = q - s_max, fraw = kStopK * x * (1 + kStopD * u);
     return std::min(0.0, -fraw);
@@ -96,6 +117,24 @@ void FingerServo::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
   const double sideways = kCouple * (ur - ul) / 2;
   right_.applyOneMobilityForce(s, u0, finger_servo_force(target, target_v, qr, ur, limit_) - sideways, mobility);
   left_.applyOneMobilityForce(s, u0, finger_servo_force(target, target_v, ql, ul, limit_) + sideways, mobility);
+}
+
+FingerServo::Linearization FingerServo::linearization(const SimTK::State& s) const {
+  double target, target_v;
+  cmd_->target_at(s.getTime(), target, target_v);
+  const SimTK::MobilizerQIndex q0(0);
+  const SimTK::MobilizerUIndex u0(0);
+  Linearization out;
+  for (int i = 0; i < 2; ++i) {
+    const double q = finger(i).getOneQ(s, q0), u = finger(i).getOneU(s, u0);
+    double k, c, k_stop, c_stop;
+    finger_servo_derivatives(target, target_v, q, u, limit_, k, c);
+    finger_stop_derivatives(q, u, s_min_, s_max_, k_stop, c_stop);
+    out.stiffness[i] = k + k_stop;
+    out.damping[i][i] = c + c_stop + kCouple / 2;
+    out.damping[i][1 - i] = -kCouple / 2;
+  }
+  return out;
 }
 
 }  // namespace glab

@@ -71,6 +71,9 @@ struct ServoCommand {
 double finger_servo_force(double target, double target_v, double q, double u, double limit);
 // Force::MobilityLinearStop's law at [s_min, s_max]: beyond a bound k x (1 +- d u), only ever pushing back.
 double finger_stop_force(double q, double u, double s_min, double s_max);
+// Their derivatives -df/dq and -df/du at (q, u) (0 where the law is clamped or inactive).
+void finger_servo_derivatives(double target, double target_v, double q, double u, double limit, double& k, double& c);
+void finger_stop_derivatives(double q, double u, double s_min, double s_max, double& k, double& c);
 
 // Both fingers: stops first, then the servo and the sideways damper, as one force element (the stops were
 // MobilityLinearStop elements created just before it; one element saves their per-step parameter reads).
@@ -83,6 +86,15 @@ class FingerServo : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector& mobility) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   static constexpr double kCouple = 20;  // N s/m on the fingers' common sideways speed
+  // The forces' derivatives at `s` for the linearly implicit step, on the sliders' (right, left) coordinates:
+  // df_i = -stiffness[i] dq_i - sum_j damping[i][j] du_j (the servo's gains while it is not at its limit, the stops'
+  // beyond their bounds, and the sideways damper).
+  struct Linearization {
+    double stiffness[2] = {0, 0};
+    double damping[2][2] = {{0, 0}, {0, 0}};
+  };
+  Linearization linearization(const SimTK::State& s) const;
+  const SimTK::MobilizedBody& finger(int i) const { return i == 0 ? right_ : left_; }
 
  private:
   const SimTK::MobilizedBody &right_, &left_;

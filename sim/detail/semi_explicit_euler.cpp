@@ -96,6 +96,7 @@ void SemiExplicitEulerStep::step_to(double t1) {
     double* u1p = u1_.updContiguousScalarData();
     for (int i = 0; i < nu; ++i) u1p[i] = u0p[i] + h * udot0p[i];
   }
+  if (correction_) correction_->correct(s, h, u1_);
   // qdot = N(q0) u1 while the state still holds q0 at Position stage. The prescribed mobilities' u are not yet
   // those of t1, but N is block diagonal per mobilizer and their q are prescribed at t1 below.
   if (!mobilities_known_) find_mobilities(s);

@@ -22,6 +22,15 @@
 
 namespace glab {
 
+// A change of the step's new speeds before the positions are advanced with them: the linearly implicit treatment of
+// stiff forces (implicit_forces.hpp).
+class SpeedCorrection {
+ public:
+  virtual ~SpeedCorrection() = default;
+  // `s` is the step's start, realized through Acceleration; `u1` holds u0 + h udot0.
+  virtual void correct(const SimTK::State& s, double h, SimTK::Vector& u1) = 0;
+};
+
 class SemiExplicitEulerStep {
  public:
   // `integrator` was initialized on `system`; its advanced state is the one stepped. Its initialization (realize,
@@ -32,6 +41,8 @@ class SemiExplicitEulerStep {
   // Advances the integrator's advanced state to time t1 > its time, as one step; it is left realized through Velocity.
   // Throws what Simbody's realizations throw, and std::runtime_error when a projection fails.
   void step_to(double t1);
+  // With a correction, u1 = u0 + h udot0 is corrected before q1 = q0 + h N(q0) u1 (null: none, Simbody's step).
+  void set_correction(SpeedCorrection* correction) { correction_ = correction; }
   // Steps that left out the position projection (see quaternions_within): for tests.
   long projections_skipped() const { return projections_skipped_; }
 
@@ -59,6 +70,7 @@ class SemiExplicitEulerStep {
   bool mobilities_known_ = false, mobilities_direct_ = false;
   int quaternions_ = 0;  // free bodies with quaternions, when mobilities_direct_
   long projections_skipped_ = 0;
+  SpeedCorrection* correction_ = nullptr;
 };
 
 }  // namespace glab

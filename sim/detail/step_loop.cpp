@@ -20,8 +20,11 @@ StepLoop::StepLoop(GraspSystem& system, const ServoCommand& command, const SimTK
       command_(command),
       set_(system.model.settings),
       integrator_(system.system, set_.step),
-      direct_step_(system.system, integrator_) {
+      direct_step_(system.system, integrator_),
+      implicit_(system.matter, *system.contact, *system.servo) {
   integrator_.setAllowInterpolation(false);  // sub-steps must be real steps, not interpolated states
+  GLAB_ASSERT(!set_.implicit || set_.stepper == Stepper::direct);
+  sys_.contact->set_impact_horizon(set_.implicit ? set_.step : 0);
   restart(start);
 }
 
@@ -60,25 +63,38 @@ bool StepLoop::stop_with(Outcome o, std::string why) {
 }
 
 bool StepLoop::step() {
-  // Sub-steps when the contact is stiffer than the step integrates well (omega h <= 1.2: semi-explicit Euler
-  // diverges at 2 undamped, and earlier with the contact's damping): conforming contact such as a molded finger's,
-  // or a light part squeezed far from its centre of mass. The rate is held, decaying over ~35 ms, after a stiff
-  // contact: one that chatters on and off would otherwise be re-entered at the full step at every impact.
-  stiffness_rate_ = std::max(sys_.contact->stiffness_rate(), 0.99 * stiffness_rate_);
-  const double omega_h = std::sqrt(stiffness_rate_) * set_.step;
-  const int substeps = std::clamp(static_cast<int>(std::ceil(omega_h / 1.2)), 1, kMaxSubsteps);
+  // An impact (a touching point approaching faster than impact_speed) is stepped explicitly, so that the contact law,
+  // resolved in sub-steps, sets its restitution; anything else implicitly, in one step (implicit_forces.hpp).
+  const bool implicit = set_.implicit && sys_.contact->approach_speed() <= set_.impact_speed;
+  direct_step_.set_correction(implicit ? &implicit_ : nullptr);
+  sys_.contact->set_implicit_step(implicit ? set_.step : 0);
+  // An explicit step goes in pieces of at most explicit_step, each split into equal sub-steps where the contact is
+  // stiffer than the piece integrates (omega h <= 1.2: semi-explicit Euler diverges at 2 undamped, and earlier with
+  // the contact's damping): conforming contact such as a molded finger's, or a light part squeezed far from its
+  // centre of mass. The rate is held, decaying over ~35 ms, after a stiff contact: one that chatters on and off
+  // would otherwise be re-entered at the full step at every impact.
+  const int pieces =
+      implicit ? 1 : std::max(1, static_cast<int>(std::ceil(set_.step / set_.explicit_step * (1 - 1e-12))));
   const double t0 = now().getTime();
-  for (int k = 1; k <= substeps; ++k) {
-    const double t1 = k == substeps ? t0 + set_.step : t0 + set_.step * k / substeps;
-    try {
-      if (set_.stepper == Stepper::direct) direct_step_.step_to(t1);
-      else integrator_.stepTo(t1);
-      ++steps_;
-    } catch (const std::exception& e) {  // Simbody rejects a state gone wild (e.g. an inertia off its rules)
-      failed_at_ = t0;
-      return stop_with(Outcome::unstable, "the integrator failed: " + one_line(e.what()));
+  const double length = set_.step / pieces;
+  for (int piece = 1; piece <= pieces; ++piece) {
+    const double p0 = t0 + set_.step * (piece - 1) / pieces;
+    const double p1 = piece == pieces ? t0 + set_.step : t0 + set_.step * piece / pieces;
+    stiffness_rate_ = std::max(sys_.contact->stiffness_rate(), 0.99 * stiffness_rate_);
+    const double omega_h = std::sqrt(stiffness_rate_) * length;
+    const int substeps = implicit ? 1 : std::clamp(static_cast<int>(std::ceil(omega_h / 1.2)), 1, kMaxSubsteps);
+    for (int k = 1; k <= substeps; ++k) {
+      const double t1 = k == substeps ? p1 : p0 + length * k / substeps;
+      try {
+        if (set_.stepper == Stepper::direct) direct_step_.step_to(t1);
+        else integrator_.stepTo(t1);
+        ++steps_;
+      } catch (const std::exception& e) {  // Simbody rejects a state gone wild (e.g. an inertia off its rules)
+        failed_at_ = t0;
+        return stop_with(Outcome::unstable, "the integrator failed: " + one_line(e.what()));
+      }
+      sys_.contact->commit(now());
     }
-    sys_.contact->commit(now());
   }
   if (!guards_pass()) return false;
   if (recorder_) recorder_->after_step(now());

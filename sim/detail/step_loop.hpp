@@ -1,8 +1,9 @@
 // Internal to sim: the fixed-step loop of a grasp with its guards. Each step is Simbody's semi-explicit Euler step
-// (`Stepper`), split into equal sub-steps when the contact is stiffer than the step can integrate, and followed by
-// the contact's commit. After each step the guards end the run: a non-finite state, an energy blow-up, the gripper
-// driving an object into the table or into one that cannot give way (before the close), too deep a penetration,
-// and the gripper touching the table or a fixed obstacle.
+// (`Stepper`), split into equal sub-steps when the contact is stiffer than the step can integrate, or with
+// `implicit` the linearly implicit step (implicit_forces.hpp) except at impacts; each is followed by the contact's
+// commit. After each step the guards end the run: a non-finite state, an energy blow-up, the gripper driving an
+// object into the table or into one that cannot give way (before the close), too deep a penetration, and the
+// gripper touching the table or a fixed obstacle.
 #pragma once
 
 #include <Simbody.h>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "sim/detail/grasp_system.hpp"
+#include "sim/detail/implicit_forces.hpp"
 #include "sim/detail/keyframe_recorder.hpp"
 #include "sim/detail/semi_explicit_euler.hpp"
 
@@ -70,10 +72,11 @@ class StepLoop {
   const SimulationSettings& set_;
   SimTK::SemiExplicitEulerIntegrator integrator_;
   SemiExplicitEulerStep direct_step_;
+  ImplicitForces implicit_;
   std::size_t steps_ = 0;
   std::size_t phase_ = 0, phase_began_ = 0;
   std::array<std::size_t, 4> phase_steps_{};
-  double stiffness_rate_ = 0;
+  double stiffness_rate_ = 0;  // 1/s^2, held (step())
   double failed_at_ = -1;
   StepStop stop_;
   KeyframeRecorder* recorder_ = nullptr;

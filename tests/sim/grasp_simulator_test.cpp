@@ -200,6 +200,40 @@ TEST(GraspSimulator, VGrooveCentresAnOffCentreCylinderAndFlatFingersDoNot) {
   }
 }
 
+// Stability as the step grows (the implicit step, sim/detail/implicit_forces.hpp): the reference grasp, with flat
+// fingers and with the V groove 4 mm off centre, ends the same at 0.5, 1 and 2 ms steps: the same outcome, the object
+// in the hand within 1 mm and 1 deg of the 0.5 ms run's pose (half the alignment index's kernel, 2 mm and 4 deg), the
+// difference shrinking with the step (the step is first order), and the 2 ms run in a quarter of the steps.
+TEST(GraspSimulator, TheSameGraspEndsTheSameAtHalfOneAndTwoMillisecondSteps) {
+  for (const bool groove : {false, true}) {
+    Eigen::Isometry3d X_WG = Reference::side_grasp();
+    if (groove) X_WG.translation().x() -= 0.004;
+    GraspRecord r[3];
+    const double steps[3] = {0.5e-3, 1e-3, 2e-3};
+    for (int i = 0; i < 3; ++i) {
+      Reference ref;
+      ref.settings.implicit = true;
+      ref.settings.step = steps[i];
+      if (groove) {
+        ref.gripper.design.cut_depth = 0.008;
+        ref.gripper.design.cut_angle = 90 * 3.14159265358979 / 180;
+      }
+      r[i] = ref.run(X_WG);
+      ASSERT_EQ(r[i].outcome, Outcome::success) << steps[i] << " s: " << r[i].end_reason;
+    }
+    double moved_by[3] = {0, 0, 0};
+    for (int i = 1; i < 3; ++i) {
+      const double moved = (r[i].X_GO_after.translation() - r[0].X_GO_after.translation()).norm();
+      const double turned = Eigen::AngleAxisd(r[i].X_GO_after.rotation().transpose() * r[0].X_GO_after.rotation()).angle();
+      moved_by[i] = moved;
+      EXPECT_LT(moved, 1e-3) << (groove ? "groove, " : "flat, ") << steps[i] << " s";
+      EXPECT_LT(turned, 1 * 3.14159265358979 / 180) << (groove ? "groove, " : "flat, ") << steps[i] << " s";
+    }
+    EXPECT_LT(moved_by[1], moved_by[2]) << (groove ? "groove" : "flat");
+    EXPECT_LT(r[2].steps, r[0].steps / 3);
+  }
+}
+
 // The direct step (sim/detail/semi_explicit_euler.hpp) is Simbody's SemiExplicitEulerIntegrator without its
 // bookkeeping: every record field must match the integrator's to the bit, over a run with the kinematic jumps (each
 // restarts the integration) and over one whose stiff moulded contact is sub-stepped.
@@ -214,6 +248,7 @@ TEST(GraspSimulator, DirectStepIsSimbodysSemiExplicitEulerBitForBit) {
       ref.gripper.custom_fingers = std::make_shared<const CustomFingers>(molded_fingers(
           ref.gripper.design, *ref.scene.target.mesh, ref.scene.target.X_WO.inverse() * X_WG, 0.01));
     GraspRecord r[2];
+    ref.settings.implicit = false;  // Simbody's integrator steps explicitly
     for (const Stepper stepper : {Stepper::direct, Stepper::simbody_integrator}) {
       ref.settings.stepper = stepper;
       r[stepper == Stepper::direct ? 0 : 1] = ref.run(X_WG);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 namespace glab {
 namespace {
@@ -80,6 +81,59 @@ TEST(ContactLaw, FrictionNeverExceedsMuTimesTheNormalForce) {
     const double tangential = std::hypot(c.force[0], c.force[1]);
     EXPECT_LE(tangential, m.friction * c.normal_force * (1 + 1e-12)) << i;
     EXPECT_GE(c.normal_force, 0.0);
+  }
+}
+
+// The linearization the implicit step uses (PointContact's k_nn, k_tt, c_nn, c_tt, along) against central differences
+// of the law itself: df = -K dx - C dv for a displacement dx of this body at p (its depth changes by -n.dx, the
+// anchor stays) and a change dv of the relative velocity, at stick, at slip and while separating. At slip the law's
+// derivative also holds the cap's growth with the normal force, mu (df_n) a, which the linearization leaves out (it
+// would make K unsymmetric): the difference must be exactly that.
+SimTK::Mat33 coefficients_matrix(double nn, double tt, const SimTK::Vec3& n, const SimTK::Vec3& along) {
+  SimTK::Mat33 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out(i, j) = nn * n[i] * n[j] + tt * ((i == j ? 1.0 : 0.0) - n[i] * n[j] - along[i] * along[j]);
+  return out;
+}
+
+TEST(ContactLaw, ItsLinearizationIsItsDerivative) {
+  const ContactMaterial m;
+  struct Case {
+    const char* name;
+    SimTK::Vec3 v, anchor;
+  };
+  const Case cases[] = {
+      {"stick", SimTK::Vec3(0.002, -0.001, -0.01), kP - SimTK::Vec3(2e-6, 1e-6, 0)},
+      {"slip", SimTK::Vec3(0.03, 0.01, -0.02), kP - SimTK::Vec3(1e-3, 4e-4, 0)},
+      {"separating", SimTK::Vec3(0.001, 0, 0.3), kP - SimTK::Vec3(1e-7, 0, 0)},
+  };
+  for (const Case& c : cases) {
+    const PointContact at = point_contact(m, kW, kDepth, kP, kN, c.v, c.anchor, true);
+    const SimTK::Mat33 K = coefficients_matrix(at.k_nn, at.k_tt, kN, at.along);
+    const SimTK::Mat33 C = coefficients_matrix(at.c_nn, at.c_tt, kN, at.along);
+    for (int axis = 0; axis < 3; ++axis) {
+      SimTK::Vec3 e(0);
+      e[axis] = 1;
+      const double dx = 1e-9, dv = 1e-6;
+      const auto force_at = [&](double sx, double sv) {
+        const SimTK::Vec3 shift = sx * e;
+        return point_contact(m, kW, kDepth - SimTK::dot(kN, shift), kP + shift, kN, c.v + sv * e, c.anchor).force;
+      };
+      const SimTK::Vec3 dfdx = (force_at(dx, 0) - force_at(-dx, 0)) / (2 * dx);
+      const SimTK::Vec3 dfdv = (force_at(0, dv) - force_at(0, -dv)) / (2 * dv);
+      // -mu (k_nn n_axis) a: the cap mu f_n, along a, as f_n grows with the depth (and likewise with v_n).
+      const SimTK::Vec3 cap_x = -m.friction * at.k_nn * kN[axis] * at.along;
+      const SimTK::Vec3 cap_v = -m.friction * at.c_nn * kN[axis] * at.along;
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(dfdx[i] - cap_x[i], -K(i, axis), 1e-6 * at.normal_stiffness)
+            << c.name << " K(" << i << ", " << axis << ")";
+        EXPECT_NEAR(dfdv[i] - cap_v[i], -C(i, axis), 1e-6 * (1 + C(axis, axis)))
+            << c.name << " C(" << i << ", " << axis << ")";
+      }
+    }
+    if (std::string(c.name) == "slip") EXPECT_NEAR(at.along.norm(), 1.0, 1e-12);
+    else EXPECT_EQ(at.along, SimTK::Vec3(0));
   }
 }
 
