@@ -244,9 +244,7 @@ ContactForces::SideMotion ContactForces::side_motion(const Side& s, bool at_comm
   k.b_turns = !on_table && bodies_[s.into].turns;
   // A's inverse inertia re-expressed in B once, so each point's lever arm stays in B: R_BA I_A^-1 R_AB.
   if (k.a_turns) {
-    const SimTK::Mat33& R = k.X_BA.R().asMat33();
-    const Eigen::Matrix3d R_BA = (Eigen::Matrix3d() << R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                  R(2, 1), R(2, 2)).finished();
+    const Eigen::Matrix3d R_BA = to_eigen(k.X_BA.R().asMat33());
     k.inverse_inertia_A_in_B = R_BA * A.inverse_inertia_B * R_BA.transpose();
   }
   return k;
@@ -324,7 +322,7 @@ void ContactForces::evaluate_side(int pi, const Pair& pair, const Side& s, doubl
     pair.touching = true;
     pair.depth = std::max(pair.depth, depth);
     const SimTK::Vec3 v_rel = k.v_rel0 + SimTK::cross(k.w_rel, p);
-    approach_speed_ = std::max(approach_speed_, -SimTK::dot(v_rel, n));
+    if (impact_horizon_ > 0) approach_speed_ = std::max(approach_speed_, -SimTK::dot(v_rel, n));
     const PointContact c =
         point_contact(m, w, depth, p, n, v_rel, s.stuck[i] ? to_simtk(s.anchor[i]) : p, implicit_h_ > 0);
     if (implicit_h_ > 0) add_point_terms(s, implicit_h_, p, n, v_rel, c);

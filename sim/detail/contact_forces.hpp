@@ -75,8 +75,9 @@ class ContactForces : public SimTK::Force::Custom::Implementation {
   // while sqrt of it times h stays well below 2. Conforming contact (a molded finger) can exceed that at the usual
   // step; the simulator then sub-steps.
   double stiffness_rate() const { return stiffness_rate_; }
-  // The fastest approach at the last evaluation (m/s, 0 when nothing approaches) of a touching point, or of one
-  // that would touch within `horizon` (s) at its present speed: an impact, now or within the next step.
+  // With an impact horizon h > 0 (0, the default, turns this off): the fastest approach at the last evaluation
+  // (m/s, 0 when nothing approaches) of a touching point, or of one that would touch within h at its present speed:
+  // an impact, now or within the next step.
   double approach_speed() const { return approach_speed_; }
   void set_impact_horizon(double horizon) { impact_horizon_ = horizon; }
 

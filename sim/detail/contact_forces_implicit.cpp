@@ -10,12 +10,6 @@
 namespace glab {
 
 namespace {
-Eigen::Matrix3d eigen(const SimTK::Mat33& m) {
-  Eigen::Matrix3d out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = m(i, j);
-  return out;
-}
 Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& p) {
   return (Eigen::Matrix3d() << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0).finished();
 }
@@ -98,11 +92,11 @@ void ContactForces::add_mass(const SimTK::State& state, const std::vector<int>& 
     if (nc == 0) continue;
     // Phi = [[I_o, m [c]x], [-m [c]x, m I]] about the origin, in W.
     const SimTK::MassProperties& mp = bodies_[b].mob->getBodyMassProperties(state);
-    const Eigen::Matrix3d R = eigen(bodies_[b].mob->getBodyTransform(state).R().asMat33());
+    const Eigen::Matrix3d R = to_eigen(bodies_[b].mob->getBodyTransform(state).R().asMat33());
     const double m = mp.getMass();
     const Eigen::Vector3d c = R * to_eigen(mp.getMassCenter());
     const SimTK::Mat33 I_B = mp.calcInertia().toMat33();
-    const Eigen::Matrix3d I_o = R * eigen(I_B) * R.transpose();
+    const Eigen::Matrix3d I_o = R * to_eigen(I_B) * R.transpose();
     Eigen::Matrix<double, 6, 6> phi;
     phi << I_o, m * cross_matrix(c), -m * cross_matrix(c), m * Eigen::Matrix3d::Identity();
     for (int i = 0; i < nc; ++i) {
@@ -135,7 +129,7 @@ void ContactForces::add_implicit_terms(const SimTK::State& state, double h, cons
     for (const Side& s : pair.sides) {
       if (!s.implicit_touched) continue;
       // G = T(o_A) R J_A - R J_B in B's frame: A's spatial velocity shifted to B's origin (v + o_A x w), less B's.
-      const Eigen::Matrix3d R_BW = eigen((~s.implicit_X_WB.R()).asMat33());
+      const Eigen::Matrix3d R_BW = to_eigen((~s.implicit_X_WB.R()).asMat33());
       const Eigen::Vector3d o_A = to_eigen(s.implicit_X_BA.p());
       int nc = 0;
       const auto add = [&](const BodyJacobian& body, double sign, bool shift) {

@@ -68,14 +68,19 @@ void ServoCommand::target_at(double t, double& position, double& velocity) const
 namespace {
 constexpr double kKp = 1e4, kKv = 40;        // N/m, N s/m
 constexpr double kStopK = 1e5, kStopD = 1.0;  // N/m, s/m
+
+// The PD law before its force limit.
+double servo_demand(double target, double target_v, double q, double u) {
+  return kKp * (target - q) + kKv * (target_v - u);
+}
 }  // namespace
 
 double finger_servo_force(double target, double target_v, double q, double u, double limit) {
-  return std::clamp(kKp * (target - q) + kKv * (target_v - u), -limit, limit);
+  return std::clamp(servo_demand(target, target_v, q, u), -limit, limit);
 }
 
 void finger_servo_derivatives(double target, double target_v, double q, double u, double limit, double& k, double& c) {
-  const double raw = kKp * (target - q) + kKv * (target_v - u);
+  const double raw = servo_demand(target, target_v, q, u);
   const bool free = -limit < raw && raw < limit;
   k = free ? kKp : 0;
   c = free ? kKv : 0;

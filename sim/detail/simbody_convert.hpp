@@ -28,10 +28,16 @@ inline SimTK::Transform to_simtk(const Eigen::Isometry3d& X) {
   return {SimTK::Rotation(m, true), SimTK::Vec3(X.matrix()(0, 3), X.matrix()(1, 3), X.matrix()(2, 3))};
 }
 
+inline Eigen::Matrix3d to_eigen(const SimTK::Mat33& m) {
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = m(i, j);
+  return out;
+}
+
 inline Eigen::Isometry3d to_eigen(const SimTK::Transform& X) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.linear()(i, j) = X.R().asMat33()(i, j);
+  out.linear() = to_eigen(X.R().asMat33());
   out.translation() = to_eigen(X.p());
   return out;
 }
