@@ -5,9 +5,11 @@
 #include <sqlite3.h>
 
 #include <cctype>
+#include <chrono>
 #include <cstring>
 #include <functional>
 #include <map>
+#include <thread>
 
 #include "geometry/errors.hpp"
 #include "results/detail/grasp_codec.hpp"
@@ -125,6 +127,24 @@ void migrate_from_3(sqlite3* db, const std::function<void(const char*)>& exec) {
 }
 
 
+// The switch from a rollback journal to WAL reads the header and then upgrades to a write lock. SQLite calls no busy
+// handler on that upgrade (two readers waiting for each other would deadlock), so when another process is switching
+// the same file at that moment it returns SQLITE_BUSY at once. That process holds the lock for a moment only, so the
+// switch is retried, within the same 60 s as every other wait on the lock.
+void switch_to_wal(sqlite3* db, const std::filesystem::path& file) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    char* err = nullptr;
+    const int rc = sqlite3_exec(db, "PRAGMA journal_mode=WAL", nullptr, nullptr, &err);
+    const std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    if (rc == SQLITE_OK) return;
+    if ((rc & 0xff) != SQLITE_BUSY || std::chrono::steady_clock::now() > give_up)
+      sqlite_failure(rc, file.string() + ": PRAGMA journal_mode=WAL: " + msg);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 // A path as a URI's path: every byte but the unreserved ones and '/' percent-encoded.
 std::string uri_path(const std::string& path) {
   static const char* hex = "0123456789ABCDEF";
@@ -231,7 +251,7 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, bool read_only) : path_(
     const std::int64_t version = empty ? kSchemaVersion : scalar("PRAGMA user_version");
     if (!empty) require_schema(file, version, read_only);
     if (!read_only) {
-      exec("PRAGMA journal_mode=WAL");
+      switch_to_wal(db_, file);
       exec("PRAGMA synchronous=NORMAL");  // WAL + NORMAL: a killed process loses no committed transaction
       if (empty) {
         // The tables and the header's ids in one transaction: a process killed while creating the database leaves

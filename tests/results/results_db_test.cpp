@@ -475,6 +475,35 @@ TEST(ResultsDb, TwoWritersOpeningASchema3DatabaseAtOnceMigrateItOnce) {
   EXPECT_EQ(ResultsDb(old, true).results_digest(), digest);
 }
 
+// The switch to WAL reads the header and then upgrades to a write lock, and SQLite gives that upgrade no busy handler:
+// many writers opening one small schema-3 file at once meet there, and each must still open it.
+TEST(ResultsDb, EightWritersSwitchingOneSchema3FileToWalAtOnceAllOpenIt) {
+  const auto dir = test::temp_dir();
+  const auto fresh = dir / "fresh.sqlite";
+  const std::string digest = write_one_cell(fresh, schema3_grasps());
+  constexpr int kWriters = 8;
+  for (int round = 0; round < 10; ++round) {
+    const auto old = dir / ("old" + std::to_string(round) + ".sqlite");
+    test::write_schema3_copy(fresh, old);
+    std::atomic<int> ready{0};
+    std::vector<std::string> errors(kWriters);
+    std::vector<std::thread> writers;
+    for (int i = 0; i < kWriters; ++i)
+      writers.emplace_back([&, i] {
+        ++ready;
+        while (ready < kWriters) std::this_thread::yield();
+        try {
+          ResultsDb db(old);
+        } catch (const std::exception& e) {
+          errors[static_cast<std::size_t>(i)] = e.what();
+        }
+      });
+    for (auto& w : writers) w.join();
+    for (int i = 0; i < kWriters; ++i) EXPECT_EQ(errors[static_cast<std::size_t>(i)], "") << "round " << round;
+    EXPECT_EQ(ResultsDb(old, true).results_digest(), digest);
+  }
+}
+
 TEST(ResultsDb, MeshKeysAreTheContentHashOfTheMesh) {
   TriangleMesh m;
   m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
