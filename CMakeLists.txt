@@ -42,6 +42,13 @@ if(NOT GRIPPERLAB_FUZZ MATCHES "^(OFF|ON|EDGES)$")
   message(FATAL_ERROR "GRIPPERLAB_FUZZ is '${GRIPPERLAB_FUZZ}'; rule: OFF, ON or EDGES")
 endif()
 
+# GRIPPERLAB_THREE_DIR: the three.js package that the report's interactive 3D view inlines (npm package `three`, the
+# version pinned by report/web/package-lock.json; `./setup.sh install` runs `npm ci` there). Its two files are
+# compiled into the report library, so that each report stays one file that opens offline. Empty: no 3D view, and the
+# report says so where it would be; the static pictures are there either way.
+set(GRIPPERLAB_THREE_DIR "${PROJECT_SOURCE_DIR}/report/web/node_modules/three" CACHE PATH
+    "three.js for the report's 3D view (empty: none)")
+
 # Every dependency but Simbody is a Debian 12 package (see setup.sh for the list); Simbody is built from Debian's source
 # package by deps/simbody/build.sh and found through GRIPPERLAB_SIMBODY_PREFIX (cmake/Simbody.cmake).
 include(cmake/Simbody.cmake)

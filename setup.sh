@@ -5,7 +5,8 @@
 #   ./setup.sh test         install (plus slurm-wlm, munge, chromium, strace, clang for the tests), build, run the whole
 #                           test suite in Release, then under ASan + UBSan (clang) the unit and integration tests
 #                           (labels: tests/CMakeLists.txt), then each libFuzzer target for FUZZ_SECONDS (default 20)
-#   ./setup.sh install      the packages, and Simbody built from Debian's source package into SIMBODY_PREFIX (once)
+#   ./setup.sh install      the packages, three.js (npm ci in report/web), and Simbody built from Debian's source
+#                           package into SIMBODY_PREFIX (once)
 #   ./setup.sh build        install, then the Release build (build/runner/gripperlab)
 #   ./setup.sh bench        install (plus the peers' libmujoco-dev, libode-dev), build, run the simulation benchmark
 # With CI=true in the environment, compiler warnings are errors. SIMBODY_PREFIX (default /opt/gripperlab/simbody) is
@@ -45,8 +46,23 @@ install_packages() {  # [extra packages...]
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# three.js for the report's 3D views, at the version report/web/package-lock.json pins (npm ci; skipped when that
+# version is there). npm is Debian's package unless the machine already has one (NodeSource's nodejs carries its own).
+install_web() {
+  local pinned
+  pinned=$(sed -n 's/.*"three": "\(.*\)".*/\1/p' report/web/package.json)
+  if grep -qs "\"version\": \"$pinned\"" report/web/node_modules/three/package.json; then
+    echo "setup: three.js $pinned is present"
+    return
+  fi
+  (cd report/web && npm ci --no-audit --no-fund --ignore-scripts)
+}
+
 install_all() {  # [extra packages...]
-  install_packages "$@"
+  local web=()
+  command -v npm >/dev/null || web=(npm)
+  install_packages "${web[@]}" "$@"
+  install_web
   deps/simbody/build.sh "$SIMBODY_PREFIX"
 }
 

@@ -458,6 +458,7 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
     cells.push_back(std::move(d));
   }
   Pictures pictures(db, options.snapshot_width, options.snapshot_height, options.draw);
+  SceneViews views(pictures);
   std::string h = "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
                   "content=\"width=device-width\"><title>GripperLab: " + html_escape(experiment) +
                   "</title><style>" + kStyle + kFilmstripStyle + "</style></head><body>";
@@ -516,10 +517,12 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
                   figure(img(pictures.targets(def.at("scene"), grasps), "targets"),
                          "Grasp targets on the object, " + label + ", coloured by outcome (green success, orange "
                          "interference, red failure, grey unstable).") +
-                  grasp_gallery(db, c, grasps, pictures) + "</div>";
+                  grasp_gallery(db, c, grasps, pictures, views) + "</div>";
   }
   if (!grasp_cells.empty())
-    h += "<h2>Grasps</h2><p><small id=\"film-check\">filmstrips: not checked</small></p>" +
+    h += "<h2>Grasps</h2><p><small id=\"film-check\">filmstrips: not checked</small> <small id=\"view-check\">" +
+         std::string(views.count() ? "3D views: not checked" : scene_views_built() ? "" : "3D views: this gripperlab "
+                     "was built without three.js") + "</small></p>" +
          outcome_breakdown(grasp_cells) + grasp_figs;
 
   std::string slices, sweeps, optimisations;
@@ -547,7 +550,7 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
          "</td><td>" + fixed(r.value("seconds", 0.0), 1) + "</td></tr>";
   }
   h += "</table><details><summary>Experiment file</summary><pre>" + html_escape(db.experiment_text(experiment)) +
-       "</pre></details>" + kFilmstripScript + kImageCheck + "</body></html>\n";
+       "</pre></details>" + kFilmstripScript + kImageCheck + views.scripts() + "</body></html>\n";
   // All or nothing: a kill or a full disk leaves the old report or the new one, never a part.
   OutputFile file(out, true);
   file << h;

@@ -136,7 +136,8 @@ gripperlab_test(report_tests LABEL integration
   report/snapshot_test.cpp
   report/svg_chart_test.cpp
   report/design_sheet_test.cpp
-  report/compare_test.cpp)
+  report/compare_test.cpp
+  report/detail/scene_view_test.cpp)
 
 find_package(SQLite3 REQUIRED)  # the tests that damage a results database's columns
 set(GRIPPERLAB_TEST_LIBS runner SQLite::SQLite3)

@@ -43,7 +43,7 @@ std::string frame_title(const StoredFrame& f) {
 }
 
 std::string filmstrip(const StoredKeyframes& k, const std::vector<std::size_t>& which,
-                      const std::vector<std::string>& uris, const std::string& caption) {
+                      const std::vector<std::string>& uris, const std::string& view, const std::string& caption) {
   std::string imgs;
   for (std::size_t i = 0; i < which.size() && i < uris.size(); ++i) {
     const StoredFrame& f = k.frames[which[i]];
@@ -54,7 +54,7 @@ std::string filmstrip(const StoredKeyframes& k, const std::vector<std::size_t>& 
   return "<figure class=\"film\"><div class=\"frames\">" + imgs +
          "</div><div class=\"controls\" hidden><button type=\"button\" class=\"play\">Play</button><input "
          "type=\"range\" min=\"0\" max=\"" + last + "\" value=\"" + last +
-         "\" aria-label=\"keyframe\"><output></output></div><figcaption>" + caption + "</figcaption></figure>";
+         "\" aria-label=\"keyframe\"><output></output></div>" + view + "<figcaption>" + caption + "</figcaption></figure>";
 }
 
 // The object's position in the gripper frame at a keyframe.
@@ -73,7 +73,9 @@ const char* const kFilmstripStyle = R"css(
 .film.live .frames img{display:none;width:100%}.film.live .frames img.on{display:block}
 .film .controls{display:flex;gap:.5em;align-items:center;font-size:85%;margin:.3em 0}.film .controls[hidden]{display:none}
 .film .controls input{flex:1}.film output{min-width:16em}
-@media print{.film .controls{display:none!important}.film .frames img,.film.live .frames img{display:none!important}
+.view3d canvas{width:100%;aspect-ratio:3/2;display:block;border:1px solid #ddd;cursor:grab}.view3d[hidden]{display:none}
+.view3d .toggles{font-size:85%;display:flex;flex-wrap:wrap;gap:.2em .8em;margin:.2em 0}
+@media print{.film .controls,.view3d{display:none!important}.film .frames img,.film.live .frames img{display:none!important}
 .film .frames img[data-event]{display:inline-block!important;width:calc(25% - 4px)}}
 )css";
 
@@ -90,6 +92,7 @@ const char* const kFilmstripScript = R"js(<script>
     function show(i) {
       for (var k = 0; k < imgs.length; ++k) imgs[k].classList.toggle('on', k === i);
       range.value = i; film.setAttribute('data-shown', i); out.textContent = imgs[i].title;
+      film.dispatchEvent(new CustomEvent('glab-frame', {detail: i}));  // the 3D view (scene_view.hpp) follows
     }
     function stop() { if (timer) { clearInterval(timer); timer = null; } play.textContent = 'Play'; }
     range.addEventListener('input', function () { stop(); show(+range.value); });
@@ -204,7 +207,7 @@ std::string outcome_rule(const StoredGrasp& g, const StoredKeyframes* k, const j
 }
 
 std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, const std::vector<StoredGrasp>& grasps,
-                          Pictures& pictures) {
+                          Pictures& pictures, SceneViews& views) {
   const json& def = c.cell->definition;
   if (!def.contains("scene") || !def.contains("fingers")) return "";
   const std::vector<StoredKeyframes> reps = db.keyframes(c.evaluation->key);
@@ -233,7 +236,7 @@ std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, const std::ve
                            pictures.height() * 2 / 3);
     out += "<figure class=\"end-state\"><img src=\"" + end_uri.front() + "\" alt=\"end state\"><figcaption>" + title +
            ", its end state (" + esc(frame_title(k.frames.back())) + "): " + rule + ".</figcaption></figure>";
-    out += filmstrip(k, which, uris, "Keyframes of the same grasp: " + std::to_string(which.size()) + " of " +
+    out += filmstrip(k, which, uris, views.view(def.at("scene"), def.at("fingers"), k, which), "Keyframes of the same grasp: " + std::to_string(which.size()) + " of " +
                                          std::to_string(k.frames.size()) + " stored (every phase boundary).");
   }
   return out;

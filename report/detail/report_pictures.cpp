@@ -13,10 +13,13 @@ Rgb outcome_rgb(const std::string& outcome) {
   return {0.83f, 0.24f, 0.2f};
 }
 
-namespace {
-const Rgb kTable{0.80f, 0.74f, 0.62f}, kObject{0.35f, 0.55f, 0.85f}, kNeighbour{0.62f, 0.68f, 0.78f},
-    kObstacle{0.45f, 0.45f, 0.45f}, kFinger{0.85f, 0.55f, 0.25f}, kBase{0.5f, 0.5f, 0.55f};
-}  // namespace
+std::vector<GripperPart> gripper_parts(const nlohmann::json& f, const Eigen::Isometry3d& X_WG, double q_right,
+                                       double q_left) {
+  const double open = f.at("opening").get<double>() / 2;
+  return {{f.at("right_G"), X_WG * Eigen::Translation3d(q_right - open, 0, 0)},
+          {f.at("left_G"), X_WG * Eigen::Translation3d(open - q_left, 0, 0)},
+          {f.at("body_G"), X_WG}};
+}
 
 const TriangleMesh& Pictures::mesh(const std::string& key) {
   for (const auto& [k, m] : meshes_)
@@ -32,15 +35,15 @@ void Pictures::add_scene(const nlohmann::json& scene, std::vector<DrawItem>& ite
     owned_.push_back(box_mesh({b.at("size").at(0).get<double>(), b.at("size").at(1).get<double>(), b.at("size").at(2).get<double>()}));
     items.push_back({nullptr, pose_from_json(b.at("X_WB")), color});
   };
-  box(scene.at("table"), kTable);
-  items.push_back({nullptr, pose_from_json(scene.at("target").at("X_WO")), kObject});
+  box(scene.at("table"), palette::table);
+  items.push_back({nullptr, pose_from_json(scene.at("target").at("X_WO")), palette::object});
   items.back().mesh = &mesh(scene.at("target").at("mesh"));
   if (neighbours)
     for (const auto& n : scene.at("neighbours")) {
-      items.push_back({nullptr, pose_from_json(n.at("X_WO")), kNeighbour});
+      items.push_back({nullptr, pose_from_json(n.at("X_WO")), palette::neighbour});
       items.back().mesh = &mesh(n.at("mesh"));
     }
-  for (const auto& o : scene.at("obstacles")) box(o, kObstacle);
+  for (const auto& o : scene.at("obstacles")) box(o, palette::obstacle);
 }
 
 // Boxes were pushed into owned_ in the order their items were added with a null mesh.
@@ -67,8 +70,8 @@ std::string Pictures::scene(const nlohmann::json& scene) {
   if (scene.is_null()) return "";
   std::vector<DrawItem> items;
   owned_.reserve(64);
-  items.push_back({&mesh(scene.at("target").at("mesh")), pose_from_json(scene.at("target").at("X_WO")), kObject});
-  for (const auto& n : scene.at("neighbours")) items.push_back({&mesh(n.at("mesh")), pose_from_json(n.at("X_WO")), kNeighbour});
+  items.push_back({&mesh(scene.at("target").at("mesh")), pose_from_json(scene.at("target").at("X_WO")), palette::object});
+  for (const auto& n : scene.at("neighbours")) items.push_back({&mesh(n.at("mesh")), pose_from_json(n.at("X_WO")), palette::neighbour});
   const std::size_t focus = items.size();
   add_scene(scene, items, false);
   items.erase(items.begin() + static_cast<std::ptrdiff_t>(focus) + 1);  // add_scene's second copy of the target
@@ -77,11 +80,35 @@ std::string Pictures::scene(const nlohmann::json& scene) {
 
 void Pictures::add_gripper(const nlohmann::json& f, const Eigen::Isometry3d& X_WG, double q_right, double q_left,
                            Rgb color, std::vector<DrawItem>& items) {
-  // The stored fingers are open: each at half the opening from G's z axis, the right one on +x.
-  const double open = f.at("opening").get<double>() / 2;
-  items.push_back({&mesh(f.at("right_G")), X_WG * Eigen::Translation3d(q_right - open, 0, 0), color});
-  items.push_back({&mesh(f.at("left_G")), X_WG * Eigen::Translation3d(open - q_left, 0, 0), color});
-  items.push_back({&mesh(f.at("body_G")), X_WG, color});
+  for (const GripperPart& p : gripper_parts(f, X_WG, q_right, q_left)) items.push_back({&mesh(p.mesh), p.X_WM, color});
+}
+
+namespace {
+// The frame the keyframes' camera is set at: the close's start (or the first frame).
+std::size_t camera_frame(const StoredKeyframes& grasp) {
+  std::size_t ref = 0;
+  for (std::size_t i = 0; i < grasp.frames.size(); ++i)
+    if (grasp.frames[i].event == "close") ref = i;
+  return ref;
+}
+}  // namespace
+
+Camera Pictures::grasp_camera(const nlohmann::json& scene, const nlohmann::json& f, const StoredKeyframes& grasp) {
+  const StoredFrame& r = grasp.frames.at(camera_frame(grasp));
+  std::vector<DrawItem> focus = {{&mesh(scene.at("target").at("mesh")), r.X_WO, palette::object}};
+  add_gripper(f, r.X_WG, r.q_right, r.q_left, palette::finger, focus);
+  // Across the closing axis (x of G), so that the gap between the fingers shows: facing the fingertips, from above.
+  const Eigen::Matrix3d R_WG = r.X_WG.linear();
+  const Eigen::Vector3d down_y = R_WG.col(1).z() <= 0 ? R_WG.col(1) : Eigen::Vector3d(-R_WG.col(1));
+  const Eigen::Vector3d look = 0.7 * down_y - R_WG.col(2) - 0.4 * Eigen::Vector3d::UnitZ();
+  const Camera camera = frame_items(with_meshes(focus), look);
+  owned_.clear();
+  return camera;
+}
+
+Eigen::Vector3d Pictures::camera_follow(const nlohmann::json& scene, const StoredKeyframes& grasp, std::size_t k) {
+  const Eigen::Vector3d c_O = mesh(scene.at("target").at("mesh")).bounding_box().center();
+  return grasp.frames.at(k).X_WO * c_O - grasp.frames.at(camera_frame(grasp)).X_WO * c_O;
 }
 
 std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const nlohmann::json& f,
@@ -89,21 +116,7 @@ std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const 
                                              int width, int height) {
   std::vector<std::string> uris;
   if (scene.is_null() || f.is_null() || grasp.frames.empty()) return uris;
-  const TriangleMesh& object = mesh(scene.at("target").at("mesh"));
-  const Eigen::Vector3d c_O = object.bounding_box().center();
-  // One camera for the grasp: the object and the gripper as they were when the close began (or at the start).
-  std::size_t ref = 0;
-  for (std::size_t i = 0; i < grasp.frames.size(); ++i)
-    if (grasp.frames[i].event == "close") ref = i;
-  const StoredFrame& r = grasp.frames[ref];
-  std::vector<DrawItem> focus = {{&object, r.X_WO, kObject}};
-  add_gripper(f, r.X_WG, r.q_right, r.q_left, kFinger, focus);
-  // Across the closing axis (x of G), so that the gap between the fingers shows: facing the fingertips, from above.
-  const Eigen::Matrix3d R_WG = r.X_WG.linear();
-  const Eigen::Vector3d down_y = R_WG.col(1).z() <= 0 ? R_WG.col(1) : Eigen::Vector3d(-R_WG.col(1));
-  const Eigen::Vector3d look = 0.7 * down_y - R_WG.col(2) - 0.4 * Eigen::Vector3d::UnitZ();
-  const Camera base_camera = frame_items(with_meshes(focus), look);
-  owned_.clear();
+  const Camera base_camera = grasp_camera(scene, f, grasp);
   const Rgb c = outcome_rgb(grasp.outcome);
   for (std::size_t k : which) {
     const StoredFrame& fr = grasp.frames.at(k);
@@ -113,10 +126,10 @@ std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const 
     items[1].X_WM = fr.X_WO;
     const nlohmann::json& neighbours = scene.at("neighbours");
     for (std::size_t n = 0; n < neighbours.size() && n < fr.X_WN.size(); ++n)
-      items.push_back({&mesh(neighbours[n].at("mesh")), fr.X_WN[n], kNeighbour});
+      items.push_back({&mesh(neighbours[n].at("mesh")), fr.X_WN[n], palette::neighbour});
     add_gripper(f, fr.X_WG, fr.q_right, fr.q_left, c, items);
     Camera camera = base_camera;
-    const Eigen::Vector3d follow = fr.X_WO * c_O - r.X_WO * c_O;
+    const Eigen::Vector3d follow = camera_follow(scene, grasp, k);
     camera.eye += follow;
     camera.target += follow;
     uris.push_back(draw_ ? png_data_uri(render(with_meshes(items), camera, width, height)) : "");
@@ -129,9 +142,9 @@ std::string Pictures::fingers(const nlohmann::json& f) {
   if (f.is_null()) return "";
   std::vector<DrawItem> items;
   owned_.reserve(4);
-  items.push_back({&mesh(f.at("right_G")), Eigen::Isometry3d::Identity(), kFinger});
-  items.push_back({&mesh(f.at("left_G")), Eigen::Isometry3d::Identity(), kFinger});
-  items.push_back({&mesh(f.at("body_G")), Eigen::Isometry3d::Identity(), kBase});
+  items.push_back({&mesh(f.at("right_G")), Eigen::Isometry3d::Identity(), palette::finger});
+  items.push_back({&mesh(f.at("left_G")), Eigen::Isometry3d::Identity(), palette::finger});
+  items.push_back({&mesh(f.at("body_G")), Eigen::Isometry3d::Identity(), palette::base});
   // The gripper frame: z is the approach, x the closing axis; look from the side and below the tip.
   return shoot(items, {0.9, 0.8, -0.75});
 }

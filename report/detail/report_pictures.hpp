@@ -14,6 +14,22 @@ namespace glab {
 
 Rgb outcome_rgb(const std::string& outcome);
 
+// The colours of the report's pictures and 3D views.
+namespace palette {
+inline constexpr Rgb table{0.80f, 0.74f, 0.62f}, object{0.35f, 0.55f, 0.85f}, neighbour{0.62f, 0.68f, 0.78f},
+    obstacle{0.45f, 0.45f, 0.45f}, finger{0.85f, 0.55f, 0.25f}, base{0.5f, 0.5f, 0.55f};
+}  // namespace palette
+
+// The gripper's three meshes (the fingers' "right_G", "left_G" and "body_G" keys) where they are with G at X_WG and
+// each finger at its distance q from G's z axis: the stored fingers are open, each at half the opening from the axis,
+// the right one on +x.
+struct GripperPart {
+  std::string mesh;
+  Eigen::Isometry3d X_WM;
+};
+std::vector<GripperPart> gripper_parts(const nlohmann::json& fingers, const Eigen::Isometry3d& X_WG, double q_right,
+                                       double q_left);
+
 class Pictures {
  public:
   // draw false: the meshes are read and every picture framed, but none drawn (each URI is "").
@@ -33,9 +49,14 @@ class Pictures {
   std::vector<std::string> keyframes(const nlohmann::json& scene, const nlohmann::json& fingers,
                                      const StoredKeyframes& grasp, const std::vector<std::size_t>& which, int width,
                                      int height);
+  // The keyframes' camera: across the closing axis, from above, framed on the object and the gripper as they were
+  // when the close began. At frame k it is moved by camera_follow: it follows the object's centre.
+  Camera grasp_camera(const nlohmann::json& scene, const nlohmann::json& fingers, const StoredKeyframes& grasp);
+  Eigen::Vector3d camera_follow(const nlohmann::json& scene, const StoredKeyframes& grasp, std::size_t k);
+  // A mesh of the database, read once.
+  const TriangleMesh& mesh(const std::string& key);
 
  private:
-  const TriangleMesh& mesh(const std::string& key);
   void add_scene(const nlohmann::json& scene, std::vector<DrawItem>& items, bool neighbours);
   void add_gripper(const nlohmann::json& fingers, const Eigen::Isometry3d& X_WG, double q_right, double q_left,
                    Rgb color, std::vector<DrawItem>& items);

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # End to end: runs the quickstart experiment, opens its report in headless Chromium, and checks that every embedded
 # image decoded (the report's own load check), that every filmstrip's slider changes the displayed frame and its
-# play button advances it (the report's own check, at report.html#check-filmstrips), that the page logged nothing to
-# the console (no errors, no uncaught exceptions), and that a screenshot of it is not blank. Needs Debian's chromium (./setup.sh test installs it);
-# exits 77 (CTest: skipped), saying so, without it.
+# play button advances it (the report's own check, at report.html#check-filmstrips), that every 3D view draws a
+# picture that is not blank and that moving its slider changes the picture (software WebGL; the report's own check,
+# at report.html#check-3d), that the 3D views add at most 1.5 MB, that the page logged nothing to the console (no
+# errors, no uncaught exceptions), that it names nothing to load from outside itself (it opens offline; Chromium's
+# requests go to a dead proxy besides), and that a screenshot of it is not blank. Needs Debian's chromium (./setup.sh test installs
+# it); exits 77 (CTest: skipped), saying so, without it.
 #   tests/report/report_browser_test.sh GRIPPERLAB_EXE SOURCE_DIR
 set -euo pipefail
 exe=$(realpath "$1") src=$(realpath "$2")
@@ -13,7 +16,9 @@ trap 'rm -rf "$tmp"' EXIT
 "$exe" run "$src/experiments/quickstart.yaml" --out "$tmp/quickstart" >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log"; exit 1; }
 report="$tmp/quickstart/report.html"
 [[ -s "$report" ]] || { echo "FAIL: no report at $report"; exit 1; }
-browse=(timeout 180 chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir="$tmp/profile"
+# SwiftShader is Chromium's software WebGL; without the opt-in Chromium warns on the console that it falls back to it.
+browse=(timeout 180 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader
+        --hide-scrollbars --user-data-dir="$tmp/profile" --proxy-server=http://127.0.0.1:9 --proxy-bypass-list='<-loopback>'
         --enable-logging=stderr --v=0 --virtual-time-budget=10000)
 "${browse[@]}" --dump-dom "file://$report" >"$tmp/dom.html" 2>"$tmp/console.log"
 check=$(grep -o 'id="image-check"[^>]*' "$tmp/dom.html" || true)
@@ -33,8 +38,28 @@ echo "filmstrips: ${count:-?}, the slider moved the frame in ${slid:-?}, played 
 ((count >= 3)) || { echo "FAIL: only $count filmstrips in the quickstart report (one per representative grasp)"; exit 1; }
 [[ "$slid" == "$count" && "$played" == "$count" ]] || { echo "FAIL: a slider or play button did not change the frame"; exit 1; }
 if grep -E "CONSOLE|Uncaught" "$tmp/films.log"; then echo "FAIL: the filmstrip check logged to the console"; exit 1; fi
+"${browse[@]}" --dump-dom "file://$report#check-3d" >"$tmp/views.html" 2>"$tmp/views.log"
+views=$(grep -o 'id="view-check"[^>]*' "$tmp/views.html" || true)
+nviews=$(sed -n 's/.*data-views="\([0-9]*\)".*/\1/p' <<<"$views")
+drawn=$(sed -n 's/.*data-drawn="\([0-9]*\)".*/\1/p' <<<"$views")
+changed=$(sed -n 's/.*data-changed="\([0-9]*\)".*/\1/p' <<<"$views")
+echo "3D views: ${nviews:-?}, drawn ${drawn:-?}, the slider changed the picture in ${changed:-?}"
+[[ -n "$nviews" ]] || { echo "FAIL: the 3D view check did not run ($views)"; exit 1; }
+((nviews == count)) || { echo "FAIL: $nviews 3D views for $count filmstrips (one each expected)"; exit 1; }
+[[ "$drawn" == "$nviews" && "$changed" == "$nviews" ]] || { echo "FAIL: a 3D view was blank or did not follow its slider"; exit 1; }
+if grep -E "CONSOLE|Uncaught" "$tmp/views.log"; then echo "FAIL: the 3D view check logged to the console"; exit 1; fi
+# One file: no element or style outside the scripts loads anything from elsewhere (the scripts' texts name URLs as data).
+outside=$(perl -0777 -pe 's{<script\b[^>]*>.*?</script>}{}gs' "$report" |
+          grep -Eio "(src|href|action|poster|srcset)=[\"']?[^\"' >]*|url\([^)]*\)|@import[^;]*" |
+          grep -Eiv "=[\"']?(data:|#)|url\([\"']?(data:|#)" || true)
+[[ -z "$outside" ]] || { echo "FAIL: the report loads from outside itself: $outside"; exit 1; }
+# What the 3D views add: three.js, the meshes, the viewer and each view's frames.
+without=$(perl -0777 -pe 's{<div class="view3d".*?</script></div>}{}gs; s{<script type="(text/plain|application/json|module)"[^>]*id="glab-.*?</script>}{}gs; s{<script type="module">.*?</script>}{}gs' "$report" | wc -c)
+added=$(($(stat -c %s "$report") - without))
+echo "the 3D views add $added bytes to $(stat -c %s "$report")"
+((added > 500000 && added <= 1500000)) || { echo "FAIL: the 3D views add $added bytes (rule: three.js and the views, at most 1.5 MB)"; exit 1; }
 "${browse[@]}" --window-size=1280,2400 --screenshot="$tmp/shot.png" "file://$report" >/dev/null 2>&1
 size=$(stat -c %s "$tmp/shot.png" 2>/dev/null || echo 0)
 echo "screenshot: $size bytes"
 ((size > 40000)) || { echo "FAIL: the screenshot is missing or blank ($size bytes)"; exit 1; }
-echo "PASS: the quickstart report opens in Chromium with every image, working filmstrips and no console output"
+echo "PASS: the quickstart report opens offline in Chromium with every image, working filmstrips and 3D views, and no console output"
