@@ -52,6 +52,36 @@ Eigen::Vector2d FingerMount::centre_for(const FingerDesign& d) const {
   return centre.allFinite() ? centre : Eigen::Vector2d(0, d.width / 2);
 }
 
+nlohmann::json mount_to_json(const FingerMount& m) {
+  auto pair = [](const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(), v.y()}); };
+  nlohmann::json holes = nlohmann::json::array();
+  for (const Eigen::Vector2d& h : m.holes) holes.push_back(pair(h));
+  return {{"thickness", m.thickness},
+          {"footprint", pair(m.footprint)},
+          {"centre", m.centre.allFinite() ? pair(m.centre) : nlohmann::json()},
+          {"hole_diameter", m.hole_diameter},
+          {"holes", holes},
+          {"counterbore_diameter", m.counterbore_diameter},
+          {"counterbore_depth", m.counterbore_depth},
+          {"step_height", m.step_height},
+          {"step_footprint", pair(m.step_footprint)}};
+}
+
+FingerMount mount_from_json(const nlohmann::json& j) {
+  auto pair = [](const nlohmann::json& v) { return Eigen::Vector2d(v.at(0).get<double>(), v.at(1).get<double>()); };
+  FingerMount m;
+  m.thickness = j.at("thickness").get<double>();
+  m.footprint = pair(j.at("footprint"));
+  if (!j.at("centre").is_null()) m.centre = pair(j.at("centre"));
+  m.hole_diameter = j.at("hole_diameter").get<double>();
+  for (const nlohmann::json& h : j.at("holes")) m.holes.push_back(pair(h));
+  m.counterbore_diameter = j.at("counterbore_diameter").get<double>();
+  m.counterbore_depth = j.at("counterbore_depth").get<double>();
+  m.step_height = j.at("step_height").get<double>();
+  m.step_footprint = pair(j.at("step_footprint"));
+  return m;
+}
+
 void validate(const FingerMount& m, const FingerDesign& d) {
   if (!m.present()) return;
   if (!(m.thickness <= 0.05)) refuse("thickness", mm(m.thickness), "0 < thickness <= 50 mm");

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "geometry/finger.hpp"
@@ -32,6 +33,11 @@ struct FingerMount {
   bool present() const { return thickness > 0; }
   Eigen::Vector2d centre_for(const FingerDesign& d) const;
 };
+
+// As the results database keeps it with a cell's fingers, in metres; the centre null when it is the default (NaN).
+// mount_from_json throws nlohmann::json::exception for a damaged one (a missing field, a wrong type).
+nlohmann::json mount_to_json(const FingerMount& mount);
+FingerMount mount_from_json(const nlohmann::json& j);
 
 // Throws InputError naming the field, the value and the rule: sizes positive; holes, counterbores and the step
 // inside the plate with 1 mm of wall; a counterbore wider than its hole and shallower than the plate; each hole clear

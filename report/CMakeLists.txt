@@ -27,7 +27,7 @@ add_custom_command(OUTPUT "${_scripts}"
                    COMMENT "Embedding the report's 3D view scripts" VERBATIM)
 
 add_library(report snapshot.cpp svg_chart.cpp detail/report_pictures.cpp detail/grasp_section.cpp
-                   detail/scene_view.cpp html_report.cpp compare.cpp design_sheet.cpp "${_scripts}")
+                   detail/scene_view.cpp detail/sweep_section.cpp html_report.cpp compare.cpp design_sheet.cpp "${_scripts}")
 target_include_directories(report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(report PUBLIC geometry results nlohmann_json::nlohmann_json PRIVATE PNG::PNG PkgConfig::OSMesa
                       gripperlab_warnings)

@@ -243,9 +243,12 @@ std::string design_sheet_html(const DesignSheet& s) {
       << "<tr><td>peak stress</td><td>" << num(f.max_stress * 1e-6, 2) << " MPa at " << num(f.x_at_max * 1e3, 1)
       << " mm from the base, under the closing force " << num(d.force, 1) << " N at the tip; ζ = " << num(f.zeta, 4)
       << " (limit " << num(s.limits.stress_limit * 1e-6, 1) << " MPa)</td></tr>"
-      << "<tr><td>indices</td><td>not simulated here: <code>gripperlab evaluate</code> or an experiment's report gives "
-         "S, R, C, W, A and Q with their intervals</td></tr>"
       << "<tr><td>made by</td><td>" << html_escape(s.made_by) << "</td></tr></table>";
+  if (s.results.empty())
+    out << "<p class=\"small\">Indices: not simulated here; <code>gripperlab evaluate</code> or an experiment's report "
+           "gives S, R, C, W, A and Q with their intervals.</p>";
+  else
+    out << s.results;
   out << "</body></html>\n";
   return out.str();
 }

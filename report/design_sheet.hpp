@@ -23,6 +23,9 @@ struct DesignSheet {
   double density = 1240;     // kg/m^3 of the printed material: PLA's by default
   std::string material = "PLA";
   std::string made_by;       // the program and version, the simulation version; a results digest when from a run
+  // What the simulation says of the design, as HTML: every index with its interval per task, and the success space
+  // where a sweep ran (the report fills it in). Empty: the sheet says where to get them.
+  std::string results;
 };
 
 // The page, one self-contained HTML file (no scripts, no external files), sized for A4 in print.

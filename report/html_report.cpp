@@ -1,6 +1,7 @@
 #include "report/html_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,8 @@
 #include "geometry/errors.hpp"
 #include "geometry/output_file.hpp"
 #include "report/detail/grasp_section.hpp"
+#include "report/detail/report_cells.hpp"
+#include "report/detail/sweep_section.hpp"
 #include "report/detail/report_pictures.hpp"
 #include "report/svg_chart.hpp"
 
@@ -22,11 +25,6 @@ using nlohmann::json;
 const char* const kIndexNames[] = {"S", "R", "C", "W", "A", "V", "zeta"};
 const char* const kPalette[] = {"#d43c33", "#3b7dd8", "#e8a51c", "#2e9e44", "#8e44ad", "#16a085", "#7f8c8d", "#c0392b"};
 
-std::string fixed(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 double index_value(const json& x, const std::string& k) {
   const json& v = x.at(k);
@@ -54,23 +52,8 @@ window.addEventListener('load', function () {
 });
 </script>)js";
 
-std::string figure(const std::string& content, const std::string& caption) {
-  return "<figure>" + content + "<figcaption>" + caption + "</figcaption></figure>";
-}
-std::string img(const std::string& uri, const std::string& alt) {
-  return uri.empty() ? "" : "<img src=\"" + uri + "\" alt=\"" + html_escape(alt) + "\">";
-}
 
-std::string interval_cell(const json& i) {
-  return "<td title=\"95% interval, n=" + std::to_string(i.at("n").get<long long>()) + "\">" + fixed(i.at("value")) +
-         " <small>[" + fixed(i.at("low")) + ", " + fixed(i.at("high")) + "]</small></td>";
-}
 
-struct CellData {
-  StoredCell cell;
-  std::vector<CellEvaluation> links;
-  std::vector<StoredEvaluation> evaluations;  // aligned with links
-};
 
 std::string evaluation_row(const std::string& name, const CellEvaluation& ce, const StoredEvaluation& e) {
   std::string label;
@@ -197,131 +180,48 @@ std::string slice_section(const CellData& c) {
   return "<div class=grid>" + figs + "</div>";
 }
 
-// A 1-D sweep along its axis, in mm or degrees (the records hold m or degrees), one cell per offset.
-// A swept grasp's offset, one value per axis; empty for the nominal grasp and for a record without one (json's
-// const [] on a missing key is undefined, so it is looked up).
-const json& swept_offset(const StoredGrasp& g) {
-  static const json none = json::array();
-  const auto it = g.record.find("offset");
-  return it == g.record.end() ? none : *it;
-}
-
-ClassStrip sweep_strip(const CellData& c, const json& axis, const std::vector<StoredGrasp>& grasps) {
-  const std::string name = axis.at("axis");
-  const bool angle = name == "roll" || name == "yaw";
-  ClassStrip strip;
-  strip.title = c.cell.study + ": " + c.cell.design + " on " + c.cell.object + ", " + c.cell.task;
-  strip.x_label = name + " offset (" + (angle ? "deg" : "mm") + ")";
-  std::vector<std::pair<double, std::string>> points;
-  for (const StoredGrasp& g : grasps) {
-    const json& o = swept_offset(g);
-    if (o.empty()) continue;
-    points.push_back({o.at(0).get<double>() * (angle ? 1 : 1e3), g.record.value("class", g.outcome)});
-  }
-  std::sort(points.begin(), points.end());
-  for (const auto& [x, cls] : points) {
-    strip.x.push_back(x);
-    strip.cls.push_back(cls);
-  }
-  return strip;
-}
-
-// The nominal grasp of a sweep, the open gripper with its body where the offsets start from: once per object, task
-// and design.
-std::string nominal_grasp_figure(const CellData& c, const StoredEvaluation& e, Pictures& pictures,
-                                 std::set<std::string>& drawn) {
-  const json& def = c.cell.definition;
-  if (!def.contains("scene") || !def.contains("fingers") || !e.summary.contains("nominal_X_OG") ||
-      !drawn.insert(c.cell.object + "/" + c.cell.task + "/" + c.cell.design).second)
-    return "";
-  StoredGrasp nominal;
-  nominal.outcome = e.indices.at("nominal").value("outcome", std::string("success"));
-  nominal.record = {{"X_OG", e.summary.at("nominal_X_OG")}};
-  const Eigen::Vector3d p = pose_from_json(e.summary.at("nominal_X_OG")).translation() * 1e3;
-  return figure(img(pictures.gripper_at(def.at("scene"), def.at("fingers"), nominal), "nominal grasp"),
-                "The nominal grasp of " + html_escape(c.cell.design) + " on " + html_escape(c.cell.object) +
-                    ", the offsets' origin: the open gripper with its body, the TCP at (" + fixed(p.x(), 1) + ", " +
-                    fixed(p.y(), 1) + ", " + fixed(p.z(), 1) + ") mm in the object's frame; coloured by its outcome (" +
-                    html_escape(nominal.outcome) + ").");
-}
-
-std::string sweep_section(const CellData& c, const ResultsDb& db, Pictures& pictures, std::set<std::string>& drawn) {
-  if (c.evaluations.empty()) return "";
-  const StoredEvaluation& e = c.evaluations[0];
-  const std::string nominal = nominal_grasp_figure(c, e, pictures, drawn);
-  const json offsets = e.summary.at("offsets");
-  ClassMap m;
-  m.title = c.cell.design + ": " + c.cell.object + ", " + c.cell.task;
-  auto label = [](const json& a) {
-    const std::string n = a.at("axis");
-    return n + (n == "roll" || n == "yaw" ? " offset (deg)" : " offset (m)");
-  };
-  m.x_label = label(offsets.at(0));
-  m.y_label = offsets.size() > 1 ? label(offsets.at(1)) : "";
-  const std::vector<StoredGrasp> grasps = db.grasp_summaries(e.key);
-  std::string shares;
-  for (const auto& [k, v] : e.indices.at("classes").items())
-    shares += html_escape(k) + " " + fixed(100 * v.at("share").get<double>(), 1) + " %, ";
-  const std::string caption = "Success space: " + shares + "nominal grasp " +
-                              html_escape(e.indices.at("nominal").at("class").get<std::string>()) + ".";
-  if (offsets.size() == 1) return nominal + figure(svg_class_strip(sweep_strip(c, offsets.at(0), grasps)), caption);
-  for (const StoredGrasp& g : grasps) {
-    const json& o = swept_offset(g);
-    if (o.empty()) continue;
-    const double a = o.at(0), b = o.size() > 1 ? o.at(1).get<double>() : 0.0;
-    if (std::find(m.x.begin(), m.x.end(), a) == m.x.end()) m.x.push_back(a);
-    if (std::find(m.y.begin(), m.y.end(), b) == m.y.end()) m.y.push_back(b);
-  }
-  std::sort(m.x.begin(), m.x.end());
-  std::sort(m.y.begin(), m.y.end());
-  m.cls.assign(m.y.size(), std::vector<std::string>(m.x.size()));
-  for (const StoredGrasp& g : grasps) {
-    const json& o = swept_offset(g);
-    if (o.empty()) continue;
-    const double a = o.at(0), b = o.size() > 1 ? o.at(1).get<double>() : 0.0;
-    const auto cx = std::find(m.x.begin(), m.x.end(), a) - m.x.begin(), cy = std::find(m.y.begin(), m.y.end(), b) - m.y.begin();
-    m.cls[static_cast<std::size_t>(cy)][static_cast<std::size_t>(cx)] = g.record.value("class", g.outcome);
-  }
-  return nominal + figure(svg_class_map(m), caption);
-}
-
-// Each one-axis sweep's transition, the first offset up from zero that is not an aligned success, beside the range
-// the study expects it in (`expect`, the paper's real-robot measurement in Fig. 22). The simulation should fail a
-// little earlier than the real gripper: at most the range's upper end, and at least 70 % of its lower end.
-std::string transitions_table(const std::vector<CellData>& cells) {
-  std::string rows;
+// A design's results for its sheet: each evaluation's indices with their intervals, and each sweep's success space.
+std::string sheet_results(const std::string& design, const std::vector<CellData>& cells, const ResultsDb& db) {
+  std::string rows, spaces;
   for (const CellData& c : cells) {
-    if (c.cell.kind != StudyKind::sweep || c.evaluations.empty()) continue;
-    const json& offsets = c.evaluations[0].summary.at("offsets");
-    if (!offsets.is_array() || offsets.size() != 1) continue;
-    const std::string axis = offsets.at(0).at("axis");
-    const bool angle = axis == "roll" || axis == "yaw";
-    const double scale = angle ? 1 : 1e3;
-    const char* unit = angle ? " deg" : " mm";
-    const json& t = c.evaluations[0].indices.contains("transition") ? c.evaluations[0].indices.at("transition") : json();
-    std::string simulated = "none: every grasp aligned", verdict;
-    if (t.is_object())
-      simulated = fixed(t.at("offset").get<double>() * scale, 2) + unit + ", " + html_escape(t.at("class")) + " (" +
-                  html_escape(t.value("end_reason", std::string())) + ")";
-    const json& study = c.cell.definition.at("study");
-    std::string expected = "—";
-    if (study.contains("expect")) {
-      const double lo = study.at("expect").at(0).get<double>() * scale, hi = study.at("expect").at(1).get<double>() * scale;
-      expected = fixed(lo, angle ? 1 : 2) + "–" + fixed(hi, angle ? 1 : 2) + unit;
-      if (!t.is_object()) verdict = "later than the real gripper";
-      else {
-        const double x = t.at("offset").get<double>() * scale;
-        verdict = x > hi ? "later than the real gripper" : x < 0.7 * lo ? "much earlier" : "conservative and close";
-      }
-    }
-    rows += "<tr><td>" + html_escape(c.cell.study) + "</td><td>" + html_escape(c.cell.design) + "</td><td>" +
-            html_escape(axis) + "</td><td>" + simulated + "</td><td>" + expected + "</td><td>" + verdict + "</td></tr>";
+    if (c.cell.design != design || c.evaluations.empty()) continue;
+    const StoredEvaluation& e = c.evaluations[0];
+    if (c.cell.kind == StudyKind::sweep) spaces += success_space(c, db);
+    if (c.cell.kind != StudyKind::evaluate || !e.summary.value("valid", true)) continue;
+    rows += "<tr><td>" + html_escape(c.cell.object + ", task " + c.cell.task) + "</td>";
+    for (const char* k : {"S", "R", "C", "W", "A"}) rows += interval_cell(e.indices.at(k));
+    rows += "<td>" + fixed(e.indices.at("V")) + "</td><td>" + fixed(e.indices.at("zeta")) + "</td><td><b>" +
+            fixed(e.indices.at("Q"), 4) + "</b></td></tr>";
   }
-  if (rows.empty()) return "";
-  return "<p>Transitions: going up from zero offset, the first grasp that is not an aligned success. "
-         "Conservative and close: at most the expected range's upper end and at least 70 % of its lower end.</p>"
-         "<table><tr><th>study</th><th>design</th><th>axis</th><th>first not aligned (simulated)</th>"
-         "<th>expected (real robot)</th><th>verdict</th></tr>" + rows + "</table>";
+  std::string out;
+  if (!rows.empty())
+    out += "<table><tr><td>simulated on</td><td>S</td><td>R</td><td>C</td><td>W</td><td>A</td><td>V</td><td>ζ</td>"
+           "<td>Q</td></tr>" + rows + "</table><p class=\"small\">Intervals: 95 % (Wilson for S, R, C; bootstrap for "
+           "W, A).</p>";
+  if (!spaces.empty()) out += "<div style=\"max-width:120mm\">" + spaces + "</div>";
+  return out;
+}
+
+// Each sheet completed with its design's results and written beside the report (all or nothing each); the link to
+// each, relative to the report, by design.
+std::map<std::string, std::string> write_sheets(const ResultsDb& db, const std::vector<CellData>& cells,
+                                                const std::filesystem::path& out, std::vector<DesignSheet> sheets) {
+  std::map<std::string, std::string> links;
+  if (sheets.empty()) return links;
+  const std::string folder = out.stem().string() + "-sheets", digest = db.results_digest();
+  std::set<std::string> names;
+  for (DesignSheet& sheet : sheets) {
+    std::string name;
+    for (const char ch : sheet.design.name) name += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
+    for (int i = 2; name.empty() || !names.insert(name).second; ++i) name = name.substr(0, name.rfind('~')) + "~" + std::to_string(i);
+    sheet.results = sheet_results(sheet.design.name, cells, db);
+    sheet.made_by += "; results digest " + digest;
+    OutputFile file(out.parent_path() / folder / (name + ".html"));
+    file << design_sheet_html(sheet);
+    file.commit();
+    links[sheet.design.name] = folder + "/" + name + ".html";
+  }
+  return links;
 }
 
 std::string optimize_section(const CellData& c, Pictures& pictures) {
@@ -441,6 +341,26 @@ std::string family_section(const CellData& c, const std::vector<CellData>& cells
 
 std::string html_escape(const std::string& text) { return xml_escape(text); }
 
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string figure(const std::string& content, const std::string& caption) {
+  return "<figure>" + content + "<figcaption>" + caption + "</figcaption></figure>";
+}
+
+std::string img(const std::string& uri, const std::string& alt) {
+  return uri.empty() ? "" : "<img src=\"" + uri + "\" alt=\"" + html_escape(alt) + "\">";
+}
+
+std::string interval_cell(const json& i) {
+  return "<td title=\"95% interval, n=" + std::to_string(i.at("n").get<long long>()) + "\">" + fixed(i.at("value")) +
+         " <small>[" + fixed(i.at("low")) + ", " + fixed(i.at("high")) + "]</small></td>";
+}
+
+
 void write_report(const ResultsDb& db, const std::string& experiment, const std::filesystem::path& out,
                   const ReportOptions& options) {
   const std::vector<std::string> keys = db.experiment_cells(experiment);
@@ -467,6 +387,7 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
        (cells.size() < keys.size() ? " (the rest have not run yet, or ran in shards not merged in)" : "") +
        ". <small id=\"image-check\">images: not checked</small></p>";
 
+  const std::map<std::string, std::string> sheets = write_sheets(db, cells, out, options.sheets);
   // Scenes and designs, once each.
   std::string scenes, designs;
   std::set<std::string> seen_scenes, seen_designs;
@@ -480,8 +401,10 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
       std::string params;
       for (const auto& [k, v] : def.at("design").items())
         if (k != "name" && v.is_number() && v.get<double>() != 0) params += k + " " + short_number(v) + ", ";
-      designs += figure(img(pictures.fingers(def.at("fingers")), c.cell.design), "<b>" + html_escape(c.cell.design) +
-                                                                                 "</b>: " + html_escape(params));
+      const auto sheet = sheets.find(c.cell.design);
+      designs += figure(img(pictures.fingers(def.at("fingers")), c.cell.design),
+                        "<b>" + html_escape(c.cell.design) + "</b>: " + html_escape(params) +
+                            (sheet == sheets.end() ? "" : " <a href=\"" + html_escape(sheet->second) + "\">design sheet</a>"));
     }
   }
   if (!scenes.empty()) h += "<h2>Scenes</h2><div class=grid>" + scenes + "</div>";

@@ -13,7 +13,8 @@ add_library(runner
   detail/sweep.cpp
   detail/record_json.cpp
   detail/progress.cpp
-  continuity.cpp)
+  continuity.cpp
+  design_sheets.cpp)
 target_include_directories(runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(runner PUBLIC geometry sim results report nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp NLopt::nlopt gripperlab_warnings)

@@ -146,6 +146,7 @@ gripperlab_test(runner_tests LABEL integration COST 20
   runner/detail/record_json_test.cpp
   runner/detail/sweep_test.cpp
   runner/design_io_test.cpp
+  runner/design_sheets_test.cpp
   runner/context_io_test.cpp
   runner/context_test.cpp
   runner/optimizer_test.cpp

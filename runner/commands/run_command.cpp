@@ -17,6 +17,7 @@
 #include "results/results_export.hpp"
 #include "report/compare.hpp"
 #include "runner/continuity.hpp"
+#include "runner/design_sheets.hpp"
 #include "report/html_report.hpp"
 #include "runner/batch.hpp"
 #include "runner/commands/commands.hpp"
@@ -118,7 +119,9 @@ int run(const RunArgs& args) {
   if (!args.no_report) {
     const ResultsDb db(results_path(o.out), true);
     const std::filesystem::path report = o.out / "report.html";
-    write_report(db, e.name, report);
+    ReportOptions options;
+    options.sheets = design_sheets(db, e.name);
+    write_report(db, e.name, report, options);
     std::printf("report  %s\n", report.string().c_str());
   }
   return s.cells_failed ? kExitCellFailed : kExitOk;
@@ -258,7 +261,9 @@ void add_run_commands(CLI::App& app, int& exit_code) {
       const std::string name = db.experiment_named(*report_experiment);
       const std::filesystem::path out =
           report_out->empty() ? path.parent_path() / "report.html" : std::filesystem::path(*report_out);
-      write_report(db, name, out);
+      ReportOptions options;
+      options.sheets = design_sheets(db, name);
+      write_report(db, name, out, options);
       std::printf("wrote %s\n", out.string().c_str());
     });
   });

@@ -96,15 +96,18 @@ class CellRunner {
     j["nominal_X_OG"] = pose_to_json(ctx_.nominal_X_OG);
     return j;
   }
-  // The design's finger pair, fully open, in the gripper frame, with the gripper body: for pictures of the design.
+  // The design's finger pair, fully open, in the gripper frame, with the gripper body: for pictures of the design;
+  // and the mount the fingers are bolted on with, for the design's sheet.
   json fingers(const FingerDesign& d) {
     try {
       Gripper g = ctx_.gripper;
       if (!cell_.design->molded) g.design = d;
       const double opening = g.design.max_opening();
       const FingerPair pair = g.custom_fingers ? g.finger_pair(opening) : make_mounted_pair(g.design, g.body.mount, opening);
-      return {{"opening", opening}, {"right_G", db_.put_mesh(pair.right_G())}, {"left_G", db_.put_mesh(pair.left_G())},
-              {"body_G", db_.put_mesh(g.body_G())}};
+      json j = {{"opening", opening}, {"right_G", db_.put_mesh(pair.right_G())}, {"left_G", db_.put_mesh(pair.left_G())},
+                {"body_G", db_.put_mesh(g.body_G())}};
+      if (!g.custom_fingers && g.body.mount.present()) j["mount"] = mount_to_json(g.body.mount);  // for its sheet
+      return j;
     } catch (const InputError&) {
       return json();  // an invalid design has no geometry to draw
     }

@@ -21,6 +21,7 @@
 #include "runner/batch.hpp"
 #include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
+#include "runner/design_sheets.hpp"
 #include "runner/experiment.hpp"
 
 namespace glab::fuzz {
@@ -254,8 +255,10 @@ int results_db(const std::uint8_t* data, std::size_t size) {
     std::uint32_t hash = 2166136261u;
     for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 16777619u;
     small.draw = hash % 16 == 0;
-    for (const std::string& name : results.experiments())
+    for (const std::string& name : results.experiments()) {
+      small.sheets = design_sheets(results, name);  // each stored design and mount decoded, each sheet written
       write_report(results, name, scratch() / "report.html", small);
+    }
   } catch (const InputError&) {
   } catch (const nlohmann::json::exception&) {
   }

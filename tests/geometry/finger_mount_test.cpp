@@ -81,6 +81,27 @@ TEST(FingerMount, EachHoleIsAThroughHoleOfItsDiameter) {
   }
 }
 
+// The database keeps a cell's mount as JSON for its design sheet: every field comes back to the bit, and the default
+// centre (NaN: under the finger's base) stays the default.
+TEST(FingerMount, ItsJsonGivesBackTheSameMount) {
+  FingerMount m = plate();
+  const FingerMount back = mount_from_json(nlohmann::json::parse(mount_to_json(m).dump()));
+  EXPECT_EQ(back.thickness, m.thickness);
+  EXPECT_EQ(back.footprint, m.footprint);
+  EXPECT_TRUE(back.centre.hasNaN());
+  EXPECT_EQ(back.hole_diameter, m.hole_diameter);
+  EXPECT_EQ(back.holes, m.holes);
+  EXPECT_EQ(back.counterbore_diameter, m.counterbore_diameter);
+  EXPECT_EQ(back.counterbore_depth, m.counterbore_depth);
+  EXPECT_EQ(back.step_height, m.step_height);
+  EXPECT_EQ(back.step_footprint, m.step_footprint);
+  m.centre = Eigen::Vector2d(0.001, 0.0125);
+  EXPECT_EQ(mount_from_json(mount_to_json(m)).centre, m.centre);
+  nlohmann::json damaged = mount_to_json(m);
+  damaged.erase("holes");
+  EXPECT_THROW(mount_from_json(damaged), nlohmann::json::exception);
+}
+
 TEST(FingerMount, MountsThatCannotBePrintedOrBoltedAreRefusedNamingTheRule) {
   const FingerDesign d;
   FingerMount m = plate();

@@ -49,10 +49,16 @@ echo "3D views: ${nviews:-?}, drawn ${drawn:-?}, the slider changed the picture 
 [[ "$drawn" == "$nviews" && "$changed" == "$nviews" ]] || { echo "FAIL: a 3D view was blank or did not follow its slider"; exit 1; }
 if grep -E "CONSOLE|Uncaught" "$tmp/views.log"; then echo "FAIL: the 3D view check logged to the console"; exit 1; fi
 # One file: no element or style outside the scripts loads anything from elsewhere (the scripts' texts name URLs as data).
-outside=$(perl -0777 -pe 's{<script\b[^>]*>.*?</script>}{}gs' "$report" |
+outside=$(perl -0777 -pe 's{<script\b[^>]*>.*?</script>}{}gs; s{<a\s[^>]*>}{}g' "$report" |
           grep -Eio "(src|href|action|poster|srcset)=[\"']?[^\"' >]*|url\([^)]*\)|@import[^;]*" |
           grep -Eiv "=[\"']?(data:|#)|url\([\"']?(data:|#)" || true)
 [[ -z "$outside" ]] || { echo "FAIL: the report loads from outside itself: $outside"; exit 1; }
+# A design sheet per design, linked (the report's one link out: a page of its own, for the print shop).
+links=$(grep -o 'href="report-sheets/[^"]*\.html"' "$report" | sed 's/^href="//; s/"$//' || true)
+nlinks=$(wc -w <<<"$links")
+echo "design sheets linked: $nlinks"
+((nlinks == 3)) || { echo "FAIL: $nlinks design sheets linked (the quickstart's three designs expected)"; exit 1; }
+for l in $links; do [[ -s "$tmp/quickstart/$l" ]] || { echo "FAIL: the linked sheet $l is missing"; exit 1; }; done
 # What the 3D views add: three.js, the meshes, the viewer and each view's frames.
 without=$(perl -0777 -pe 's{<div class="view3d".*?</script></div>}{}gs; s{<script type="(text/plain|application/json|module)"[^>]*id="glab-.*?</script>}{}gs; s{<script type="module">.*?</script>}{}gs' "$report" | wc -c)
 added=$(($(stat -c %s "$report") - without))

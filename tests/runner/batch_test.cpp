@@ -24,6 +24,7 @@
 #include "geometry/shapes.hpp"
 #include "report/html_report.hpp"
 #include "results/results_db.hpp"
+#include "runner/design_sheets.hpp"
 #include "runner/detail/record_json.hpp"
 
 namespace glab {
@@ -95,6 +96,34 @@ TEST(Batch, AMeshBodyRunsEndToEndAndIsACacheInput) {
   EXPECT_NE(err.find("task 'side': design 'flat': stroke 0.08 m exceeds the jaw travel of the gripper body ("),
             std::string::npos) << err;
   EXPECT_NE(err.find("max_stroke 0.06 m); rule: stroke <= max_stroke"), std::string::npos) << err;
+}
+
+// The report's design sheet of a design run on a gripper with a mount (the shipped example gripper: a 44 x 35 x 6 mm
+// plate, two 4.5 mm holes) draws that mount, and lists the design's indices with their intervals beside it.
+TEST(Batch, TheReportsSheetOfADesignHasTheGrippersMountAndItsIndices) {
+  const auto dir = test::temp_dir();
+  const std::string text = "name: mounted\ngrasps: 3\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
+                           "tasks: {top: {task: top, scene: " + std::string(GRIPPERLAB_SOURCE_DIR) +
+                           "/experiments/scenes/table-example-gripper.yaml}}\ndesigns: {flat: {}}\n"
+                           "studies: [{kind: evaluate}]\n";
+  const BatchSummary first = run(write_experiment(dir, text), dir / "out");
+  ASSERT_EQ(first.cells_done, 1u) << (first.failures.empty() ? "" : first.failures[0]);
+  const ResultsDb db(results_path(dir / "out"), true);
+  ReportOptions options;
+  options.sheets = design_sheets(db, "mounted");
+  ASSERT_EQ(options.sheets.size(), 1u);
+  EXPECT_DOUBLE_EQ(options.sheets[0].mount.thickness, 0.006);
+  EXPECT_EQ(options.sheets[0].mount.holes.size(), 2u);
+  options.draw = false;
+  write_report(db, "mounted", dir / "report.html", options);
+  std::ifstream in(dir / "report-sheets" / "flat.html");
+  const std::string sheet(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(sheet.find("plate 44.0 × 35.0 × 6.0 mm; 2 holes ⌀4.50 mm"), std::string::npos) << sheet.substr(0, 400);
+  EXPECT_NE(sheet.find("cyl, task top</td><td title=\"95% interval, n="), std::string::npos);
+  EXPECT_NE(sheet.find("results digest " + db.results_digest()), std::string::npos);
+  std::ifstream report_in(dir / "report.html");
+  const std::string report(std::istreambuf_iterator<char>(report_in), {});
+  EXPECT_NE(report.find("<a href=\"report-sheets/flat.html\">design sheet</a>"), std::string::npos);
 }
 
 TEST(Batch, StoredGraspsRecomputeTheStoredIndices) {
