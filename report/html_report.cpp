@@ -202,18 +202,26 @@ std::string sheet_results(const std::string& design, const std::vector<CellData>
   return out;
 }
 
-// Each sheet completed with its design's results and written beside the report (all or nothing each); the link to
-// each, relative to the report, by design.
-std::map<std::string, std::string> write_sheets(const ResultsDb& db, const std::vector<CellData>& cells,
-                                                const std::filesystem::path& out, std::vector<DesignSheet> sheets) {
+// A name as a file name: letters, digits, '-' and '_' kept, every other byte '_'.
+std::string file_name(const std::string& name) {
+  std::string out;
+  for (const char ch : name) out += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
+  return out;
+}
+
+// Each sheet completed with its design's results and written beside the report, in EXPERIMENT-sheets/ (all or
+// nothing each); the link to each, relative to the report, by design.
+std::map<std::string, std::string> write_sheets(const ResultsDb& db, const std::string& experiment,
+                                                const std::vector<CellData>& cells, const std::filesystem::path& out,
+                                                std::vector<DesignSheet> sheets) {
   std::map<std::string, std::string> links;
   if (sheets.empty()) return links;
-  const std::string folder = out.stem().string() + "-sheets", digest = db.results_digest();
+  const std::string folder = file_name(experiment) + "-sheets", digest = db.results_digest();
   std::set<std::string> names;
   for (DesignSheet& sheet : sheets) {
-    std::string name;
-    for (const char ch : sheet.design.name) name += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
-    for (int i = 2; name.empty() || !names.insert(name).second; ++i) name = name.substr(0, name.rfind('~')) + "~" + std::to_string(i);
+    const std::string base = file_name(sheet.design.name);
+    std::string name = base;
+    for (int i = 2; name.empty() || !names.insert(name).second; ++i) name = base + "~" + std::to_string(i);
     sheet.results = sheet_results(sheet.design.name, cells, db);
     sheet.made_by += "; results digest " + digest;
     OutputFile file(out.parent_path() / folder / (name + ".html"));
@@ -387,7 +395,7 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
        (cells.size() < keys.size() ? " (the rest have not run yet, or ran in shards not merged in)" : "") +
        ". <small id=\"image-check\">images: not checked</small></p>";
 
-  const std::map<std::string, std::string> sheets = write_sheets(db, cells, out, options.sheets);
+  const std::map<std::string, std::string> sheets = write_sheets(db, experiment, cells, out, options.sheets);
   // Scenes and designs, once each.
   std::string scenes, designs;
   std::set<std::string> seen_scenes, seen_designs;

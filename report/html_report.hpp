@@ -33,7 +33,7 @@ struct ReportOptions {
   bool draw = true;
   // The designs' sheets (the runner makes them: it reads the stored designs and mounts in their units): each is
   // completed with what the report knows of its design (every index with its interval, the success spaces, the
-  // results digest), written to REPORT-sheets/DESIGN.html beside the report, and linked from the design's picture.
+  // results digest), written to EXPERIMENT-sheets/DESIGN.html beside the report, and linked from the design's picture.
   std::vector<DesignSheet> sheets;
 };
 

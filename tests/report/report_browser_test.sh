@@ -20,41 +20,42 @@ report="$tmp/quickstart/report.html"
 browse=(timeout 180 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader
         --hide-scrollbars --user-data-dir="$tmp/profile" --proxy-server=http://127.0.0.1:9 --proxy-bypass-list='<-loopback>'
         --enable-logging=stderr --v=0 --virtual-time-budget=10000)
-"${browse[@]}" --dump-dom "file://$report" >"$tmp/dom.html" 2>"$tmp/console.log"
-check=$(grep -o 'id="image-check"[^>]*' "$tmp/dom.html" || true)
-loaded=$(sed -n 's/.*data-loaded="\([0-9]*\)".*/\1/p' <<<"$check")
-total=$(sed -n 's/.*data-total="\([0-9]*\)".*/\1/p' <<<"$check")
+# page_check HASH ID: opens report.html#HASH and prints the element #ID that the page's own check filled in; fails
+# when the page logged anything to the console.
+page_check() {
+  "${browse[@]}" --dump-dom "file://$report#$1" >"$tmp/$1.html" 2>"$tmp/$1.log"
+  if grep -E "CONSOLE|Uncaught" "$tmp/$1.log" >&2; then echo "FAIL: report.html#$1 logged to the console" >&2; return 1; fi
+  grep -o "id=\"$2\"[^>]*" "$tmp/$1.html" || true
+}
+attr() { sed -n "s/.*data-$1=\"\([0-9]*\)\".*/\1/p" <<<"$2"; }  # attr NAME ELEMENT: the number in data-NAME
+
+check=$(page_check load image-check) || exit 1
+loaded=$(attr loaded "$check") total=$(attr total "$check")
 echo "images loaded: ${loaded:-?} of ${total:-?}"
 [[ -n "$loaded" && "$loaded" == "$total" ]] || { echo "FAIL: not every image loaded ($check)"; exit 1; }
 ((total >= 10)) || { echo "FAIL: only $total images in the quickstart report (scene, designs, grasps expected)"; exit 1; }
-if grep -E "CONSOLE|Uncaught" "$tmp/console.log"; then echo "FAIL: the page logged to the console"; exit 1; fi
-"${browse[@]}" --dump-dom "file://$report#check-filmstrips" >"$tmp/films.html" 2>"$tmp/films.log"
-films=$(grep -o 'id="film-check"[^>]*' "$tmp/films.html" || true)
-count=$(sed -n 's/.*data-films="\([0-9]*\)".*/\1/p' <<<"$films")
-slid=$(sed -n 's/.*data-slid="\([0-9]*\)".*/\1/p' <<<"$films")
-played=$(sed -n 's/.*data-played="\([0-9]*\)".*/\1/p' <<<"$films")
+
+films=$(page_check check-filmstrips film-check) || exit 1
+count=$(attr films "$films") slid=$(attr slid "$films") played=$(attr played "$films")
 echo "filmstrips: ${count:-?}, the slider moved the frame in ${slid:-?}, played ${played:-?}"
 [[ -n "$count" ]] || { echo "FAIL: the filmstrip check did not run ($films)"; exit 1; }
 ((count >= 3)) || { echo "FAIL: only $count filmstrips in the quickstart report (one per representative grasp)"; exit 1; }
 [[ "$slid" == "$count" && "$played" == "$count" ]] || { echo "FAIL: a slider or play button did not change the frame"; exit 1; }
-if grep -E "CONSOLE|Uncaught" "$tmp/films.log"; then echo "FAIL: the filmstrip check logged to the console"; exit 1; fi
-"${browse[@]}" --dump-dom "file://$report#check-3d" >"$tmp/views.html" 2>"$tmp/views.log"
-views=$(grep -o 'id="view-check"[^>]*' "$tmp/views.html" || true)
-nviews=$(sed -n 's/.*data-views="\([0-9]*\)".*/\1/p' <<<"$views")
-drawn=$(sed -n 's/.*data-drawn="\([0-9]*\)".*/\1/p' <<<"$views")
-changed=$(sed -n 's/.*data-changed="\([0-9]*\)".*/\1/p' <<<"$views")
+
+views=$(page_check check-3d view-check) || exit 1
+nviews=$(attr views "$views") drawn=$(attr drawn "$views") changed=$(attr changed "$views")
 echo "3D views: ${nviews:-?}, drawn ${drawn:-?}, the slider changed the picture in ${changed:-?}"
 [[ -n "$nviews" ]] || { echo "FAIL: the 3D view check did not run ($views)"; exit 1; }
 ((nviews == count)) || { echo "FAIL: $nviews 3D views for $count filmstrips (one each expected)"; exit 1; }
 [[ "$drawn" == "$nviews" && "$changed" == "$nviews" ]] || { echo "FAIL: a 3D view was blank or did not follow its slider"; exit 1; }
-if grep -E "CONSOLE|Uncaught" "$tmp/views.log"; then echo "FAIL: the 3D view check logged to the console"; exit 1; fi
+
 # One file: no element or style outside the scripts loads anything from elsewhere (the scripts' texts name URLs as data).
 outside=$(perl -0777 -pe 's{<script\b[^>]*>.*?</script>}{}gs; s{<a\s[^>]*>}{}g' "$report" |
           grep -Eio "(src|href|action|poster|srcset)=[\"']?[^\"' >]*|url\([^)]*\)|@import[^;]*" |
           grep -Eiv "=[\"']?(data:|#)|url\([\"']?(data:|#)" || true)
 [[ -z "$outside" ]] || { echo "FAIL: the report loads from outside itself: $outside"; exit 1; }
 # A design sheet per design, linked (the report's one link out: a page of its own, for the print shop).
-links=$(grep -o 'href="report-sheets/[^"]*\.html"' "$report" | sed 's/^href="//; s/"$//' || true)
+links=$(grep -o 'href="quickstart-sheets/[^"]*\.html"' "$report" | sed 's/^href="//; s/"$//' || true)
 nlinks=$(wc -w <<<"$links")
 echo "design sheets linked: $nlinks"
 ((nlinks == 3)) || { echo "FAIL: $nlinks design sheets linked (the quickstart's three designs expected)"; exit 1; }

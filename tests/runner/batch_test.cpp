@@ -116,14 +116,14 @@ TEST(Batch, TheReportsSheetOfADesignHasTheGrippersMountAndItsIndices) {
   EXPECT_EQ(options.sheets[0].mount.holes.size(), 2u);
   options.draw = false;
   write_report(db, "mounted", dir / "report.html", options);
-  std::ifstream in(dir / "report-sheets" / "flat.html");
+  std::ifstream in(dir / "mounted-sheets" / "flat.html");
   const std::string sheet(std::istreambuf_iterator<char>(in), {});
   EXPECT_NE(sheet.find("plate 44.0 × 35.0 × 6.0 mm; 2 holes ⌀4.50 mm"), std::string::npos) << sheet.substr(0, 400);
   EXPECT_NE(sheet.find("cyl, task top</td><td title=\"95% interval, n="), std::string::npos);
   EXPECT_NE(sheet.find("results digest " + db.results_digest()), std::string::npos);
   std::ifstream report_in(dir / "report.html");
   const std::string report(std::istreambuf_iterator<char>(report_in), {});
-  EXPECT_NE(report.find("<a href=\"report-sheets/flat.html\">design sheet</a>"), std::string::npos);
+  EXPECT_NE(report.find("<a href=\"mounted-sheets/flat.html\">design sheet</a>"), std::string::npos);
 }
 
 TEST(Batch, StoredGraspsRecomputeTheStoredIndices) {

@@ -6,6 +6,8 @@
 
 #include "geometry/errors.hpp"
 #include "geometry/finger_mount.hpp"
+#include "geometry/mass_properties.hpp"
+#include "runner/context_io.hpp"
 #include "runner/design_io.hpp"
 #include "tests/test_support.hpp"
 
@@ -23,13 +25,9 @@ FingerDesign cutout() {
   return d;
 }
 
+// The shipped example gripper's: a 44 x 35 x 6 mm plate with two counterbored 4.5 mm holes and a locating step.
 FingerMount plate() {
-  FingerMount m;
-  m.thickness = 0.006;
-  m.footprint = Eigen::Vector2d(0.044, 0.035);
-  m.hole_diameter = 0.0045;
-  m.holes = {{-0.016, 0}, {0.016, 0}};
-  return m;
+  return load_gripper(std::string(GRIPPERLAB_SOURCE_DIR) + "/experiments/grippers/example.yaml").mount;
 }
 
 StoredCell cell(const std::string& key, const std::string& design, const json& definition) {
@@ -70,11 +68,15 @@ TEST(DesignSheets, OnePerDesignWithItsStoredParametersMountAndLimits) {
   EXPECT_DOUBLE_EQ(s.design.cut_depth, 0.008);
   EXPECT_DOUBLE_EQ(s.design.length, d.length);
   EXPECT_EQ(s.mount.holes, plate().holes);
+  EXPECT_EQ(s.mount.holes.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.mount.counterbore_depth, 0.003);
   EXPECT_DOUBLE_EQ(s.limits.stress_limit, 3e7);
   EXPECT_DOUBLE_EQ(s.limits.max_volume, 80e-6);
-  // The mount's plate is counted in the volume: at least its 44 x 35 x 6 mm less the two holes.
-  const double plate_volume = 0.044 * 0.035 * 0.006 - 2 * std::numbers::pi * 0.00225 * 0.00225 * 0.006;
-  EXPECT_GT(s.feasibility.volume, plate_volume);
+  // The volume counts the mount: the 44 x 35 x 6 mm plate less two holes, 4.5 mm through 3 mm and counterbored 8 mm
+  // for the other 3, plus the 10 x 20 x 2 mm step. The holes are 32-gons, 0.6 % less area than their circles.
+  const double plate = 0.044 * 0.035 * 0.006 -
+                       2 * std::numbers::pi * (0.00225 * 0.00225 * 0.003 + 0.004 * 0.004 * 0.003) + 0.01 * 0.02 * 0.002;
+  EXPECT_NEAR(s.feasibility.volume - signed_volume(make_finger_mesh(s.design)), plate, 0.002 * plate);
   EXPECT_GT(s.feasibility.max_stress, 0);
 }
 
