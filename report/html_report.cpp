@@ -25,7 +25,6 @@ using nlohmann::json;
 const char* const kIndexNames[] = {"S", "R", "C", "W", "A", "V", "zeta"};
 const char* const kPalette[] = {"#d43c33", "#3b7dd8", "#e8a51c", "#2e9e44", "#8e44ad", "#16a085", "#7f8c8d", "#c0392b"};
 
-
 double index_value(const json& x, const std::string& k) {
   const json& v = x.at(k);
   return v.is_object() ? v.at("value").get<double>() : v.get<double>();
@@ -51,9 +50,6 @@ window.addEventListener('load', function () {
   p.setAttribute('data-loaded', ok); p.setAttribute('data-total', imgs.length);
 });
 </script>)js";
-
-
-
 
 std::string evaluation_row(const std::string& name, const CellEvaluation& ce, const StoredEvaluation& e) {
   std::string label;
@@ -367,7 +363,6 @@ std::string interval_cell(const json& i) {
   return "<td title=\"95% interval, n=" + std::to_string(i.at("n").get<long long>()) + "\">" + fixed(i.at("value")) +
          " <small>[" + fixed(i.at("low")) + ", " + fixed(i.at("high")) + "]</small></td>";
 }
-
 
 void write_report(const ResultsDb& db, const std::string& experiment, const std::filesystem::path& out,
                   const ReportOptions& options) {
