@@ -3,10 +3,11 @@
 # image decoded (the report's own load check), that every filmstrip's slider changes the displayed frame and its
 # play button advances it (the report's own check, at report.html#check-filmstrips), that every 3D view draws a
 # picture that is not blank and that moving its slider changes the picture (software WebGL; the report's own check,
-# at report.html#check-3d), that the 3D views add at most 1.5 MB, that the page logged nothing to the console (no
-# errors, no uncaught exceptions), that it names nothing to load from outside itself (it opens offline; Chromium's
-# requests go to a dead proxy besides), and that a screenshot of it is not blank. Needs Debian's chromium (./setup.sh test installs
-# it); exits 77 (CTest: skipped), saying so, without it.
+# at report.html#check-3d), that each design's sheet is linked and written (c-cutout's, with its indices, prints on
+# one page), that the 3D views add at most 1.5 MB, that the page logged nothing to the console (no errors, no
+# uncaught exceptions), that it names nothing to load from outside itself (it opens offline; Chromium's requests go
+# to a dead proxy besides), and that a screenshot of it is not blank. Needs Debian's chromium (./setup.sh test
+# installs it); exits 77 (CTest: skipped), saying so, without it.
 #   tests/report/report_browser_test.sh GRIPPERLAB_EXE SOURCE_DIR
 set -euo pipefail
 exe=$(realpath "$1") src=$(realpath "$2")
@@ -60,6 +61,14 @@ nlinks=$(wc -w <<<"$links")
 echo "design sheets linked: $nlinks"
 ((nlinks == 3)) || { echo "FAIL: $nlinks design sheets linked (the quickstart's three designs expected)"; exit 1; }
 for l in $links; do [[ -s "$tmp/quickstart/$l" ]] || { echo "FAIL: the linked sheet $l is missing"; exit 1; }; done
+# With its indices and their intervals, c-cutout's sheet still prints on one page.
+"${browse[@]}" --no-pdf-header-footer --print-to-pdf="$tmp/sheet.pdf" "file://$tmp/quickstart/quickstart-sheets/c-cutout.html" \
+  >/dev/null 2>&1 || true
+pages=$(grep -a -o '/Count [0-9]*' "$tmp/sheet.pdf" 2>/dev/null | head -1 | grep -o '[0-9]*$' || echo 0)
+echo "c-cutout's linked sheet prints on $pages page(s)"
+[[ "$pages" == 1 ]] || { echo "FAIL: the report's sheet of c-cutout prints on $pages pages, not one"; exit 1; }
+grep -q 'rotorcap, task side</td><td title="95% interval' "$tmp/quickstart/quickstart-sheets/c-cutout.html" ||
+  { echo "FAIL: the report's sheet of c-cutout does not list its indices with their intervals"; exit 1; }
 # What the 3D views add: three.js, the meshes, the viewer and each view's frames.
 without=$(perl -0777 -pe 's{<div class="view3d".*?</script></div>}{}gs; s{<script type="(text/plain|application/json|module)"[^>]*id="glab-.*?</script>}{}gs; s{<script type="module">.*?</script>}{}gs' "$report" | wc -c)
 added=$(($(stat -c %s "$report") - without))

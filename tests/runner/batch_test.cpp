@@ -99,15 +99,16 @@ TEST(Batch, AMeshBodyRunsEndToEndAndIsACacheInput) {
 }
 
 // The report's design sheet of a design run on a gripper with a mount (the shipped example gripper: a 44 x 35 x 6 mm
-// plate, two 4.5 mm holes) draws that mount, and lists the design's indices with their intervals beside it.
+// plate, two 4.5 mm holes) draws that mount, lists the design's indices with their intervals beside it, and shows
+// the success space of its sweep.
 TEST(Batch, TheReportsSheetOfADesignHasTheGrippersMountAndItsIndices) {
   const auto dir = test::temp_dir();
   const std::string text = "name: mounted\ngrasps: 3\nweights: S=1\nobjects: {cyl: {object: cylinder}}\n"
                            "tasks: {top: {task: top, scene: " + std::string(GRIPPERLAB_SOURCE_DIR) +
                            "/experiments/scenes/table-example-gripper.yaml}}\ndesigns: {flat: {}}\n"
-                           "studies: [{kind: evaluate}]\n";
+                           "studies: [{kind: evaluate}, {kind: sweep, name: x, offsets: {x: [0, 0.004, 0.002]}}]\n";
   const BatchSummary first = run(write_experiment(dir, text), dir / "out");
-  ASSERT_EQ(first.cells_done, 1u) << (first.failures.empty() ? "" : first.failures[0]);
+  ASSERT_EQ(first.cells_done, 2u) << (first.failures.empty() ? "" : first.failures[0]);
   const ResultsDb db(results_path(dir / "out"), true);
   ReportOptions options;
   options.sheets = design_sheets(db, "mounted");
@@ -121,6 +122,8 @@ TEST(Batch, TheReportsSheetOfADesignHasTheGrippersMountAndItsIndices) {
   EXPECT_NE(sheet.find("plate 44.0 × 35.0 × 6.0 mm; 2 holes ⌀4.50 mm"), std::string::npos) << sheet.substr(0, 400);
   EXPECT_NE(sheet.find("cyl, task top</td><td title=\"95% interval, n="), std::string::npos);
   EXPECT_NE(sheet.find("results digest " + db.results_digest()), std::string::npos);
+  EXPECT_NE(sheet.find("<figcaption>Success space: "), std::string::npos);
+  EXPECT_NE(sheet.find("x offset (mm)"), std::string::npos);
   std::ifstream report_in(dir / "report.html");
   const std::string report(std::istreambuf_iterator<char>(report_in), {});
   EXPECT_NE(report.find("<a href=\"mounted-sheets/flat.html\">design sheet</a>"), std::string::npos);
