@@ -47,7 +47,7 @@ json vec(const Eigen::Vector3d& v) { return json::array({rounded(v.x()), rounded
 template <class T>
 std::string packed(const std::vector<T>& values) {
   std::string bytes(values.size() * sizeof(T), '\0');
-  std::memcpy(bytes.data(), values.data(), bytes.size());
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());  // an empty vector's data() may be null
   return base64(bytes);
 }
 

@@ -143,6 +143,19 @@ TEST(SceneViews, TheVerticesAndFacesComeBackAsTheMeshsFloatsAndIndices) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(f[3 * i + c], s.object.faces[i][c]);
 }
 
+// A mesh without a face (a damaged or empty part) goes in as empty arrays.
+TEST(SceneViews, AMeshWithoutVerticesOrFacesGoesInEmpty) {
+  if (!scene_views_built()) GTEST_SKIP() << "built without three.js (GRIPPERLAB_THREE_DIR empty)";
+  Fixture s;
+  s.scene["target"]["mesh"] = s.db.put_mesh(TriangleMesh{});
+  Pictures pictures(s.db, 48, 36, false);
+  SceneViews views(pictures);
+  views.view(s.scene, s.fingers, s.grasp, {0});
+  const json m = mesh_table(views.scripts()).at(s.scene["target"]["mesh"].get<std::string>());
+  EXPECT_EQ(m.at("v"), "");
+  EXPECT_EQ(m.at("f"), "");
+}
+
 // The stored finger meshes are open (50 mm); closed to 20 mm, each finger has moved 15 mm towards the other along the
 // gripper's x, and lifted with the gripper; the object and the gripper body move with their frames.
 TEST(SceneViews, EachFrameHasTheBodiesWhereTheKeyframeHadThem) {
