@@ -1,9 +1,9 @@
 // The report's interactive 3D views (report/detail/scene_view.hpp writes their data). Inlined into the report as a
-// module script, after three.js and its OrbitControls as text: each is imported from a Blob URL, so the report stays
-// one file that opens offline. Each view is a <div class="view3d"> inside a filmstrip's figure: the scene, the object
-// and the finger pair at the filmstrip's frame, orbited and zoomed with the mouse, redrawn whenever the filmstrip's
-// slider (or its play button) shows another frame. report.html#check-3d draws every view, moves every slider and
-// says what it saw in #view-check (the browser test reads it).
+// module script, after three.js and its OrbitControls as text: each is imported from a Blob URL, so the report
+// stays one file that opens offline. Each view is a <div class="view3d"> inside a filmstrip's figure, with a 2D
+// canvas: the scene, the object and the finger pair at the filmstrip's frame, orbited and zoomed with the mouse,
+// redrawn whenever the filmstrip's slider (or its play button) shows another frame. report.html#check-3d draws
+// every view, moves every slider and says what it saw in #view-check (the browser test reads it).
 const text = (id) => document.getElementById(id).textContent;
 const blobUrl = (source) => URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
 
@@ -30,11 +30,11 @@ function setPose(THREE, object, p) {  // p: x y z (m), then the quaternion w x y
   object.quaternion.set(p[4], p[5], p[6], p[3]);
 }
 
-function makeView(THREE, OrbitControls, geometry, div) {
+// One WebGL renderer for every view (a browser keeps only about 16 WebGL contexts a page alive): it draws a view off
+// screen, and the view copies the picture onto its own 2D canvas.
+function makeView(THREE, OrbitControls, geometry, renderer, div) {
   const data = JSON.parse(div.querySelector('script').textContent);
-  const canvas = div.querySelector('canvas');
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  const canvas = div.querySelector('canvas'), context = canvas.getContext('2d');
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xffffff);
   scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
@@ -57,7 +57,11 @@ function makeView(THREE, OrbitControls, geometry, div) {
   controls.target.fromArray(data.camera.target);
   controls.update();
   let shown = 0;
-  const draw = () => renderer.render(scene, camera);
+  const draw = () => {
+    renderer.setSize(canvas.width, canvas.height, false);
+    renderer.render(scene, camera);
+    context.drawImage(renderer.domElement, 0, 0);
+  };
   const show = (i) => {
     i = Math.max(0, Math.min(data.frames.length - 1, i));
     const move = new THREE.Vector3().fromArray(data.follow[i]).sub(new THREE.Vector3().fromArray(data.follow[shown]));
@@ -76,8 +80,9 @@ function makeView(THREE, OrbitControls, geometry, div) {
       draw();
     });
   const resize = () => {
-    const w = canvas.clientWidth || 300, h = Math.round(w / 1.5);
-    renderer.setSize(w, h, false);
+    const ratio = window.devicePixelRatio || 1, w = canvas.clientWidth || 300, h = Math.round(w / 1.5);
+    canvas.width = Math.round(w * ratio);
+    canvas.height = Math.round(h * ratio);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
     draw();
@@ -94,7 +99,7 @@ function makeView(THREE, OrbitControls, geometry, div) {
 // What a view shows now: the pixels that are not the background, and a hash of every pixel.
 function look(view) {
   view.draw();
-  const c = document.createElement('canvas');
+  const c = document.createElement('canvas');  // a copy to read: reading a view's own canvas would slow its drawing
   c.width = view.canvas.width;
   c.height = view.canvas.height;
   const context = c.getContext('2d', { willReadFrequently: true });
@@ -135,12 +140,11 @@ if (divs.length) {
   const { OrbitControls } = await import(blobUrl(orbit));
   const geometry = geometries(THREE);
   const views = [];
-  for (const div of divs) {
-    try {
-      views.push(makeView(THREE, OrbitControls, geometry, div));
-    } catch (e) {  // no WebGL here: the static pictures stand in
-      div.hidden = true;
-    }
+  let renderer = null;
+  try {
+    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  } catch (e) {  // no WebGL here: the static pictures stand in, and the views stay hidden
   }
+  for (const div of renderer ? divs : []) views.push(makeView(THREE, OrbitControls, geometry, renderer, div));
   if (location.hash === '#check-3d') check(views);
 }

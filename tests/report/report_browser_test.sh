@@ -3,11 +3,12 @@
 # image decoded (the report's own load check), that every filmstrip's slider changes the displayed frame and its
 # play button advances it (the report's own check, at report.html#check-filmstrips), that every 3D view draws a
 # picture that is not blank and that moving its slider changes the picture (software WebGL; the report's own check,
-# at report.html#check-3d), that each design's sheet is linked and written (c-cutout's, with its indices, prints on
-# one page), that the 3D views add at most 1.5 MB, that the page logged nothing to the console (no errors, no
-# uncaught exceptions), that it names nothing to load from outside itself (it opens offline; Chromium's requests go
-# to a dead proxy besides), and that a screenshot of it is not blank. Needs Debian's chromium (./setup.sh test
-# installs it); exits 77 (CTest: skipped), saying so, without it.
+# at report.html#check-3d; and on a page of 52 views, more than a browser keeps WebGL contexts), that each design's
+# sheet is linked and written (c-cutout's, with its indices, prints on one page), that the 3D views add at most 1.5
+# MB, that the page logged nothing to the console (no errors, no uncaught exceptions), that it names nothing to load
+# from outside itself (it opens offline; Chromium's requests go to a dead proxy besides), and that a screenshot of
+# it is not blank. Needs Debian's chromium (./setup.sh test installs it); exits 77 (CTest: skipped), saying so,
+# without it.
 #   tests/report/report_browser_test.sh GRIPPERLAB_EXE SOURCE_DIR
 set -euo pipefail
 exe=$(realpath "$1") src=$(realpath "$2")
@@ -49,6 +50,12 @@ echo "3D views: ${nviews:-?}, drawn ${drawn:-?}, the slider changed the picture 
 [[ -n "$nviews" ]] || { echo "FAIL: the 3D view check did not run ($views)"; exit 1; }
 ((nviews == count)) || { echo "FAIL: $nviews 3D views for $count filmstrips (one each expected)"; exit 1; }
 [[ "$drawn" == "$nviews" && "$changed" == "$nviews" ]] || { echo "FAIL: a 3D view was blank or did not follow its slider"; exit 1; }
+# More views than a browser keeps WebGL contexts alive (about 16): the quickstart's grasps four times over.
+perl -0777 -pe 's{(<h2>Grasps</h2>.*?)(<h2>)}{$1$1$1$1$2}s' "$report" >"$tmp/many.html"
+many=$(report="$tmp/many.html" page_check check-3d view-check) || exit 1
+echo "a page of $(attr views "$many") 3D views: drawn $(attr drawn "$many"), followed the slider $(attr changed "$many")"
+(($(attr views "$many") == 4 * nviews)) && [[ "$(attr drawn "$many")" == "$(attr views "$many")" &&
+  "$(attr changed "$many")" == "$(attr views "$many")" ]] || { echo "FAIL: a page of many 3D views lost some"; exit 1; }
 
 # One file: no element or style outside the scripts loads anything from elsewhere (the scripts' texts name URLs as data).
 outside=$(perl -0777 -pe 's{<script\b[^>]*>.*?</script>}{}gs; s{<a\s[^>]*>}{}g' "$report" |
