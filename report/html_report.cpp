@@ -51,6 +51,14 @@ window.addEventListener('load', function () {
 });
 </script>)js";
 
+// An evaluation's index cells: S, R, C, W and A with their intervals, then V, zeta and Q.
+std::string index_cells(const json& x) {
+  std::string cells;
+  for (const char* k : {"S", "R", "C", "W", "A"}) cells += interval_cell(x.at(k));
+  return cells + "<td>" + fixed(x.at("V")) + "</td><td>" + fixed(x.at("zeta")) + "</td><td><b>" + fixed(x.at("Q"), 4) +
+         "</b></td>";
+}
+
 std::string evaluation_row(const std::string& name, const CellEvaluation& ce, const StoredEvaluation& e) {
   std::string label;
   for (const auto& [k, v] : ce.label.items())
@@ -60,8 +68,7 @@ std::string evaluation_row(const std::string& name, const CellEvaluation& ce, co
     return row + "<td colspan=10 class=l>invalid design: " + html_escape(e.summary.value("reason", std::string())) +
            "</td></tr>";
   const json& x = e.indices;
-  for (const char* k : {"S", "R", "C", "W", "A"}) row += interval_cell(x.at(k));
-  row += "<td>" + fixed(x.at("V")) + "</td><td>" + fixed(x.at("zeta")) + "</td><td><b>" + fixed(x.at("Q"), 4) + "</b></td>";
+  row += index_cells(x);
   const auto& o = x.at("outcomes");
   auto n = [&](const char* k) { return std::to_string(o.at(k).get<int>()); };
   return row + "<td class=l><small>" + n("success") + " ok, " + n("interference") + " interf., " +
@@ -185,9 +192,7 @@ std::string sheet_results(const std::string& design, const std::vector<CellData>
     if (c.cell.kind == StudyKind::sweep) spaces += success_space(c, db);
     if (c.cell.kind != StudyKind::evaluate || !e.summary.value("valid", true)) continue;
     rows += "<tr><td>" + html_escape(c.cell.object + ", task " + c.cell.task) + "</td>";
-    for (const char* k : {"S", "R", "C", "W", "A"}) rows += interval_cell(e.indices.at(k));
-    rows += "<td>" + fixed(e.indices.at("V")) + "</td><td>" + fixed(e.indices.at("zeta")) + "</td><td><b>" +
-            fixed(e.indices.at("Q"), 4) + "</b></td></tr>";
+    rows += index_cells(e.indices) + "</tr>";
   }
   std::string out;
   if (!rows.empty())
