@@ -386,7 +386,7 @@ void write_report(const ResultsDb& db, const std::string& experiment, const std:
     cells.push_back(std::move(d));
   }
   Pictures pictures(db, options.snapshot_width, options.snapshot_height, options.draw);
-  SceneViews views(pictures);
+  SceneViews views(pictures, options.draw);
   std::string h = "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
                   "content=\"width=device-width\"><title>GripperLab: " + html_escape(experiment) +
                   "</title><style>" + kStyle + kFilmstripStyle + "</style></head><body>";

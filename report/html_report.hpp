@@ -29,7 +29,8 @@ struct ReportOptions {
   int snapshot_width = 480, snapshot_height = 360;
   std::size_t max_grasp_pictures = 12;  // cells whose grasps get pictures (the first ones)
   // false: every mesh and keyframe is still read from the database and framed, but nothing is drawn: every picture's
-  // source is empty (the fuzzer reads damaged databases so, and draws one input in 16).
+  // source is empty, and the 3D views carry their data without the viewer's scripts (the fuzzer reads damaged
+  // databases so, and draws one input in 16).
   bool draw = true;
   // The designs' sheets (the runner makes them: it reads the stored designs and mounts in their units): each is
   // completed with what the report knows of its design (every index with its interval, the success spaces, the

@@ -228,15 +228,17 @@ std::string grasp_gallery(const ResultsDb& db, const GraspCell& c, const std::ve
              "blocked before anything moved): " + rule + ".</figcaption></figure>";
       continue;
     }
+    const json& scene = def.at("scene");
+    const json& fingers = def.at("fingers");
+    const Camera camera = pictures.grasp_camera(scene, fingers, k);  // one for the end state, the strip and the view
     const std::vector<std::string> end_uri =
-        pictures.keyframes(def.at("scene"), def.at("fingers"), k, {k.frames.size() - 1}, pictures.width(), pictures.height());
+        pictures.keyframes(scene, fingers, k, camera, {k.frames.size() - 1}, pictures.width(), pictures.height());
     const std::vector<std::size_t> which = film_frames(k.frames);
     const std::vector<std::string> uris =
-        pictures.keyframes(def.at("scene"), def.at("fingers"), k, which, pictures.width() * 2 / 3,
-                           pictures.height() * 2 / 3);
+        pictures.keyframes(scene, fingers, k, camera, which, pictures.width() * 2 / 3, pictures.height() * 2 / 3);
     out += "<figure class=\"end-state\"><img src=\"" + end_uri.front() + "\" alt=\"end state\"><figcaption>" + title +
            ", its end state (" + esc(frame_title(k.frames.back())) + "): " + rule + ".</figcaption></figure>";
-    out += filmstrip(k, which, uris, views.view(def.at("scene"), def.at("fingers"), k, which), "Keyframes of the same grasp: " + std::to_string(which.size()) + " of " +
+    out += filmstrip(k, which, uris, views.view(scene, fingers, k, camera, which), "Keyframes of the same grasp: " + std::to_string(which.size()) + " of " +
                                          std::to_string(k.frames.size()) + " stored (every phase boundary).");
   }
   return out;

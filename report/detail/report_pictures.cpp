@@ -112,11 +112,10 @@ Eigen::Vector3d Pictures::camera_follow(const nlohmann::json& scene, const Store
 }
 
 std::vector<std::string> Pictures::keyframes(const nlohmann::json& scene, const nlohmann::json& f,
-                                             const StoredKeyframes& grasp, const std::vector<std::size_t>& which,
-                                             int width, int height) {
+                                             const StoredKeyframes& grasp, const Camera& base_camera,
+                                             const std::vector<std::size_t>& which, int width, int height) {
   std::vector<std::string> uris;
   if (scene.is_null() || f.is_null() || grasp.frames.empty()) return uris;
-  const Camera base_camera = grasp_camera(scene, f, grasp);
   const Rgb c = outcome_rgb(grasp.outcome);
   for (std::size_t k : which) {
     const StoredFrame& fr = grasp.frames.at(k);

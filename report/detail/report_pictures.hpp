@@ -45,10 +45,10 @@ class Pictures {
   // The open gripper at one grasp (X_WG = X_WO X_OG), coloured by its outcome, in its scene.
   std::string gripper_at(const nlohmann::json& scene, const nlohmann::json& fingers, const StoredGrasp& grasp);
   // Frames `which` of a grasp's keyframes, every body where the simulation had it and the fingers at their openings,
-  // at width x height. The camera keeps one direction and distance for the grasp and follows the object.
+  // at width x height. The camera is the grasp's (grasp_camera: one direction and distance) and follows the object.
   std::vector<std::string> keyframes(const nlohmann::json& scene, const nlohmann::json& fingers,
-                                     const StoredKeyframes& grasp, const std::vector<std::size_t>& which, int width,
-                                     int height);
+                                     const StoredKeyframes& grasp, const Camera& camera,
+                                     const std::vector<std::size_t>& which, int width, int height);
   // The keyframes' camera: across the closing axis, from above, framed on the object and the gripper as they were
   // when the close began. At frame k it is moved by camera_follow: it follows the object's centre.
   Camera grasp_camera(const nlohmann::json& scene, const nlohmann::json& fingers, const StoredKeyframes& grasp);

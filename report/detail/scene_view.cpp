@@ -88,7 +88,7 @@ std::string SceneViews::use_mesh(const std::string& key) {
 }
 
 std::string SceneViews::view(const json& scene, const json& fingers, const StoredKeyframes& grasp,
-                             const std::vector<std::size_t>& which) {
+                             const Camera& camera, const std::vector<std::size_t>& which) {
   if (!scene_views_built() || scene.is_null() || fingers.is_null() || grasp.frames.empty() || which.empty()) return "";
   json bodies = json::array();
   auto body = [&](const std::string& group, const Rgb& color, json poses) {
@@ -120,7 +120,6 @@ std::string SceneViews::view(const json& scene, const json& fingers, const Store
   const std::vector<GripperPart> g = gripper_parts(fingers, grasp.frames.front().X_WG, 0, 0);
   for (std::size_t i = 0; i < g.size(); ++i)
     (*body(i < 2 ? "finger" : "body", i < 2 ? c : palette::base, parts[i]))["mesh"] = use_mesh(g[i].mesh);
-  const Camera camera = pictures_.grasp_camera(scene, fingers, grasp);
   const json data = {{"bodies", bodies},
                      {"frames", times},
                      {"follow", follow},
@@ -139,10 +138,11 @@ std::string SceneViews::scripts() const {
   if (!count_) return "";
   json meshes = json::object();
   for (const auto& [key, m] : meshes_) meshes[key] = m;
+  const std::string data = "<script type=\"application/json\" id=\"glab-meshes\">" + script_text(meshes.dump()) + "</script>";
+  if (!draw_) return data;
   return std::string("<script type=\"text/plain\" id=\"glab-three\">") + text(embedded::three_module) +
-         "</script><script type=\"text/plain\" id=\"glab-orbit\">" + text(embedded::orbit_controls) +
-         "</script><script type=\"application/json\" id=\"glab-meshes\">" + script_text(meshes.dump()) +
-         "</script><script type=\"module\">" + text(embedded::view3d) + "</script>";
+         "</script><script type=\"text/plain\" id=\"glab-orbit\">" + text(embedded::orbit_controls) + "</script>" +
+         data + "<script type=\"module\">" + text(embedded::view3d) + "</script>";
 }
 
 }  // namespace glab

@@ -18,18 +18,21 @@ bool scene_views_built();
 
 class SceneViews {
  public:
-  explicit SceneViews(Pictures& pictures) : pictures_(pictures) {}
-  // The view of frames `which` of a grasp, to sit in its filmstrip's figure; "" when there are no views or no frames.
+  // draw false (ReportOptions::draw): each view and the meshes are still written, but not the viewer's scripts.
+  explicit SceneViews(Pictures& pictures, bool draw = true) : pictures_(pictures), draw_(draw) {}
+  // The view of frames `which` of a grasp, to sit in its filmstrip's figure, seen first from `camera` (the
+  // filmstrip's, Pictures::grasp_camera); "" when there are no views or no frames.
   std::string view(const nlohmann::json& scene, const nlohmann::json& fingers, const StoredKeyframes& grasp,
-                   const std::vector<std::size_t>& which);
-  // What every view needs, once at the end of the page: three.js and its orbit controls, the meshes, the viewer.
-  // "" when no view was made.
+                   const Camera& camera, const std::vector<std::size_t>& which);
+  // What every view needs, once at the end of the page: the meshes, and (when drawing) three.js, its orbit controls
+  // and the viewer. "" when no view was made.
   std::string scripts() const;
   int count() const { return count_; }
 
  private:
   std::string use_mesh(const std::string& key);
   Pictures& pictures_;
+  bool draw_;
   std::map<std::string, nlohmann::json> meshes_;  // key: {"v": base64 float32 xyz, "f": base64 indices, "wide"}
   int count_ = 0;
 };

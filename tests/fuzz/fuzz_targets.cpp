@@ -256,9 +256,9 @@ int results_db(const std::uint8_t* data, std::size_t size) {
     for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 16777619u;
     small.draw = hash % 16 == 0;
     for (const std::string& name : results.experiments()) {
-      // One input in 64 also decodes every stored design and mount and writes their sheets: a sheet's feasibility
-      // (the finger's mesh and its stress) costs about 70 ms under the sanitizers, five times the rest of an input.
-      small.sheets = hash % 64 == 0 ? design_sheets(results, name) : std::vector<DesignSheet>{};
+      // One input in 256 also decodes every stored design and mount and writes their sheets: a sheet's feasibility
+      // (the finger's mesh and its stress) costs about 150 ms under the sanitizers, twenty times the rest of an input.
+      small.sheets = hash % 256 == 0 ? design_sheets(results, name) : std::vector<DesignSheet>{};
       write_report(results, name, scratch() / "report.html", small);
     }
   } catch (const InputError&) {

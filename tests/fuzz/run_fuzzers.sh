@@ -6,6 +6,8 @@
 # fuzz_regressions_test runs it from then on) and the script fails.
 #   usage: tests/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [SIMBODY_PREFIX]
 # FUZZ_TARGETS="mesh scene" runs only those targets; FUZZ_JOBS=N runs N at a time (default: one a core).
+# FUZZ_WORKERS=N runs each target as N processes on its one corpus folder (libFuzzer reloads it every second), with
+# seeds 1..N and 10^6/N executions each, and counts their sum: for a target too slow for a night on one core.
 # A new BUILD_DIR gets libFuzzer's whole instrumentation (GRIPPERLAB_FUZZ=ON, for long runs); a folder configured
 # with GRIPPERLAB_FUZZ already keeps its own (./setup.sh test runs the bounded pass in its sanitizer tree, EDGES).
 set -euo pipefail
@@ -33,19 +35,33 @@ export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_erro
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp"
 # One target: its line, and on a crash its inputs copied to regressions/ and the report's first lines. Exit 1 on a
 # crash or a failed run.
+workers=${FUZZ_WORKERS:-1}
+log_of() { if (($2 == 1)); then echo "$build/fuzz-$1.log"; else echo "$build/fuzz-$1-$2.log"; fi; }  # target, worker
 run_target() {
-  local t=$1 work="$build/fuzz-work/$1" log="$build/fuzz-$1.log" status=0 runs kind f
+  local t=$1 work="$build/fuzz-work/$1" log="$build/fuzz-$1.log" status=0 runs=0 kind f k n pids=()
   mkdir -p "$work"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
   cp "$corpus/$t"/* "$work/"
   if [[ -d "$root/tests/fuzz/regressions/$t" ]]; then cp "$root/tests/fuzz/regressions/$t"/* "$work/" 2>/dev/null || true; fi
-  "$build/tests/fuzz_$t" -seed=1 -runs=1000000 -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=65536 \
-    -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "$work" >"$log" 2>&1 || status=$?
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  for ((k = 1; k <= workers; ++k)); do
+    "$build/tests/fuzz_$t" -seed="$k" -runs=$(((1000000 + workers - 1) / workers)) -max_total_time="$seconds" \
+      -timeout=20 -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" \
+      "$work" >"$(log_of "$t" "$k")" 2>&1 &
+    pids+=("$!")
+  done
+  for ((k = 1; k <= workers; ++k)); do
+    wait "${pids[k - 1]}" || status=$?
+    f=$(log_of "$t" "$k")
+    n=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$f" | grep -o '[0-9]*$' || echo 0)
+    runs=$((runs + n))
+    ((k == 1)) || cat "$f" >>"$log"
+  done
   local found=()  # crashes, sanitizer reports, leaks, hangs, memory blow-ups; not libFuzzer's "slow-unit" notes
   for kind in crash leak timeout oom; do
     for f in "$build/fuzz-artifacts/$t-$kind-"*; do [[ -e $f ]] && found+=("$f"); done
   done
-  echo "fuzz $t: $runs executions in $seconds s, ${#found[@]} crashes"
+  local by=""
+  ((workers == 1)) || by=" by $workers processes"
+  echo "fuzz $t: $runs executions$by in $seconds s, ${#found[@]} crashes"
   if ((status != 0 || ${#found[@]} > 0)); then
     mkdir -p "$root/tests/fuzz/regressions/$t"
     for f in "${found[@]}"; do cp "$f" "$root/tests/fuzz/regressions/$t/"; done

@@ -97,10 +97,10 @@ TEST(SceneViews, WithoutThreeJsOrFramesThereIsNoView) {
   SceneViews views(pictures);
   StoredKeyframes empty = s.grasp;
   empty.frames.clear();
-  EXPECT_EQ(views.view(s.scene, s.fingers, empty, {}), "");
+  EXPECT_EQ(views.view(s.scene, s.fingers, empty, Camera{}, {}), "");
   EXPECT_EQ(views.scripts(), "");
   if (!scene_views_built()) GTEST_SKIP() << "built without three.js (GRIPPERLAB_THREE_DIR empty)";
-  EXPECT_NE(views.view(s.scene, s.fingers, s.grasp, {0, 4}), "");
+  EXPECT_NE(views.view(s.scene, s.fingers, s.grasp, pictures.grasp_camera(s.scene, s.fingers, s.grasp), {0, 4}), "");
   EXPECT_EQ(views.count(), 1);
 }
 
@@ -109,8 +109,8 @@ TEST(SceneViews, EachMeshGoesInOnceHoweverManyViewsAndFramesUseIt) {
   Fixture s;
   Pictures pictures(s.db, 48, 36, false);
   SceneViews views(pictures);
-  views.view(s.scene, s.fingers, s.grasp, {0, 1, 2, 3, 4});
-  views.view(s.scene, s.fingers, s.grasp, {0, 4});
+  views.view(s.scene, s.fingers, s.grasp, pictures.grasp_camera(s.scene, s.fingers, s.grasp), {0, 1, 2, 3, 4});
+  views.view(s.scene, s.fingers, s.grasp, pictures.grasp_camera(s.scene, s.fingers, s.grasp), {0, 4});
   const std::string scripts = views.scripts();
   const json meshes = mesh_table(scripts);
   EXPECT_EQ(meshes.size(), 4u);  // the object (also the neighbour's), two fingers, the body
@@ -130,7 +130,7 @@ TEST(SceneViews, TheVerticesAndFacesComeBackAsTheMeshsFloatsAndIndices) {
   Fixture s;
   Pictures pictures(s.db, 48, 36, false);
   SceneViews views(pictures);
-  views.view(s.scene, s.fingers, s.grasp, {0});
+  views.view(s.scene, s.fingers, s.grasp, pictures.grasp_camera(s.scene, s.fingers, s.grasp), {0});
   const json m = mesh_table(views.scripts()).at(s.scene["target"]["mesh"].get<std::string>());
   const std::vector<float> v = unpack<float>(m.at("v"));
   const std::vector<std::uint16_t> f = unpack<std::uint16_t>(m.at("f"));
@@ -143,6 +143,22 @@ TEST(SceneViews, TheVerticesAndFacesComeBackAsTheMeshsFloatsAndIndices) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(f[3 * i + c], s.object.faces[i][c]);
 }
 
+// Not drawing (the fuzzer's reports): the views and their meshes are written, the viewer's scripts are not.
+TEST(SceneViews, WithoutDrawingThePageHasTheViewsButNotTheViewer) {
+  if (!scene_views_built()) GTEST_SKIP() << "built without three.js (GRIPPERLAB_THREE_DIR empty)";
+  Fixture s;
+  Pictures pictures(s.db, 48, 36, false);
+  SceneViews views(pictures, false);
+  Camera camera;
+  camera.eye = {0.25, -0.5, 0.75};
+  const json data = view_data(views.view(s.scene, s.fingers, s.grasp, camera, {0, 4}));
+  EXPECT_EQ(data.at("camera").at("eye"), json({0.25, -0.5, 0.75}));  // the filmstrip's camera, as given
+  const std::string scripts = views.scripts();
+  EXPECT_EQ(mesh_table(scripts).size(), 4u);
+  EXPECT_EQ(scripts.find("id=\"glab-three\""), std::string::npos);
+  EXPECT_EQ(scripts.find("<script type=\"module\">"), std::string::npos);
+}
+
 // A mesh without a face (a damaged or empty part) goes in as empty arrays.
 TEST(SceneViews, AMeshWithoutVerticesOrFacesGoesInEmpty) {
   if (!scene_views_built()) GTEST_SKIP() << "built without three.js (GRIPPERLAB_THREE_DIR empty)";
@@ -150,7 +166,7 @@ TEST(SceneViews, AMeshWithoutVerticesOrFacesGoesInEmpty) {
   s.scene["target"]["mesh"] = s.db.put_mesh(TriangleMesh{});
   Pictures pictures(s.db, 48, 36, false);
   SceneViews views(pictures);
-  views.view(s.scene, s.fingers, s.grasp, {0});
+  views.view(s.scene, s.fingers, s.grasp, pictures.grasp_camera(s.scene, s.fingers, s.grasp), {0});
   const json m = mesh_table(views.scripts()).at(s.scene["target"]["mesh"].get<std::string>());
   EXPECT_EQ(m.at("v"), "");
   EXPECT_EQ(m.at("f"), "");
@@ -164,7 +180,7 @@ TEST(SceneViews, EachFrameHasTheBodiesWhereTheKeyframeHadThem) {
   Pictures pictures(s.db, 48, 36, false);
   SceneViews views(pictures);
   const std::vector<std::size_t> which = {0, 3, 4};
-  const json data = view_data(views.view(s.scene, s.fingers, s.grasp, which));
+  const json data = view_data(views.view(s.scene, s.fingers, s.grasp, pictures.grasp_camera(s.scene, s.fingers, s.grasp), which));
   EXPECT_EQ(data.at("frames").size(), which.size());
   std::map<std::string, std::vector<json>> by_group;
   for (const json& b : data.at("bodies")) by_group[b.at("group")].push_back(b);
