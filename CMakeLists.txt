@@ -16,8 +16,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_SANITIZE
-    "-O1 -g1 -DNDEBUG -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+# GRIPPERLAB_SANITIZE_OPT: the Sanitize type's optimisation. -O1 (the default) for the tests' tree, which compiles
+# fast; -O2 for a long fuzz run's tree (tests/fuzz/run_fuzzers.sh configures a new one so), whose inputs then run
+# faster under the sanitizers. At -O2 UBSan's object-size check can size objects, and calls Simbody's own idiom
+# undefined (Mat::row() views a Row over the Mat's storage, Mat.h:770): that check is off there; ASan still checks
+# every access.
+set(GRIPPERLAB_SANITIZE_OPT "-O1" CACHE STRING "Optimisation of the Sanitize build type: -O1 or -O2")
+if(NOT GRIPPERLAB_SANITIZE_OPT MATCHES "^-O[12]$")
+  message(FATAL_ERROR "GRIPPERLAB_SANITIZE_OPT is '${GRIPPERLAB_SANITIZE_OPT}'; rule: -O1 or -O2")
+endif()
+set(glab_sanitize_flags "${GRIPPERLAB_SANITIZE_OPT} -g1 -DNDEBUG -fno-omit-frame-pointer -fsanitize=address,undefined")
+string(APPEND glab_sanitize_flags " -fno-sanitize-recover=undefined")
+if(GRIPPERLAB_SANITIZE_OPT STREQUAL "-O2")
+  string(APPEND glab_sanitize_flags " -fno-sanitize=object-size")
+endif()
+set(CMAKE_CXX_FLAGS_SANITIZE "${glab_sanitize_flags}"
     CACHE STRING "Flags of the Sanitize build type" FORCE)
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "" FORCE)
 set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRING "" FORCE)
@@ -84,6 +97,9 @@ if(GRIPPERLAB_FUZZ)
   else()
     add_compile_options(-fsanitize=fuzzer-no-link)
   endif()
+  # No coverage in Eigen's and the standard library's code (tests/fuzz/coverage_ignorelist.txt): their branches say
+  # nothing of the input, and their counters were most of what libFuzzer scanned after every input.
+  add_compile_options(-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 
 # Modules; dependencies flow one way: runner -> sim -> geometry, runner -> report -> results -> geometry, and

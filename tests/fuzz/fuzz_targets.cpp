@@ -215,6 +215,9 @@ int results_db(const std::uint8_t* data, std::size_t size) {
   write(file, seed.bytes);
   sqlite3* db = nullptr;
   sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
+  // The edits in one transaction, unsynced: the file is scratch, and an edit each committed cost a journal and a
+  // sync, a sixth of an input's time.
+  sqlite3_exec(db, "PRAGMA synchronous = OFF; BEGIN", nullptr, nullptr, nullptr);
   for (std::size_t at = 0; at + 5 <= size;) {
     const SeedDatabase::Table& t = seed.tables[data[at] % seed.tables.size()];
     const std::string& column = t.columns[data[at + 1] % t.columns.size()];
@@ -240,6 +243,7 @@ int results_db(const std::uint8_t* data, std::size_t size) {
     sqlite3_step(st);  // a constraint it breaks (NOT NULL, a repeated key) leaves the row as it was
     sqlite3_finalize(st);
   }
+  sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   try {
     const ResultsDb results(file, true);
@@ -256,9 +260,9 @@ int results_db(const std::uint8_t* data, std::size_t size) {
     for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 16777619u;
     small.draw = hash % 16 == 0;
     for (const std::string& name : results.experiments()) {
-      // One input in 256 also decodes every stored design and mount and writes their sheets: a sheet's feasibility
-      // (the finger's mesh and its stress) costs about 150 ms under the sanitizers, twenty times the rest of an input.
-      small.sheets = hash % 256 == 0 ? design_sheets(results, name) : std::vector<DesignSheet>{};
+      // One input in 1024 also decodes every stored design and mount and writes their sheets: a database's sheets
+      // (each finger's mesh and its stress) cost about 0.5 s under the sanitizers, forty times the rest of an input.
+      small.sheets = hash % 1024 == 0 ? design_sheets(results, name) : std::vector<DesignSheet>{};
       write_report(results, name, scratch() / "report.html", small);
     }
   } catch (const InputError&) {

@@ -8,7 +8,7 @@
 # FUZZ_TARGETS="mesh scene" runs only those targets; FUZZ_JOBS=N runs N at a time (default: one a core).
 # FUZZ_WORKERS=N runs each target as N processes on its one corpus folder (libFuzzer reloads it every second), with
 # seeds 1..N and 10^6/N executions each, and counts their sum: for a target too slow for a night on one core.
-# A new BUILD_DIR gets libFuzzer's whole instrumentation (GRIPPERLAB_FUZZ=ON, for long runs); a folder configured
+# A new BUILD_DIR gets libFuzzer's whole instrumentation (GRIPPERLAB_FUZZ=ON) and -O2, for long runs; a folder configured
 # with GRIPPERLAB_FUZZ already keeps its own (./setup.sh test runs the bounded pass in its sanitizer tree, EDGES).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -19,7 +19,7 @@ targets=(mesh design task scene experiment grasp_record gripper results_db)
 if [[ -n ${FUZZ_TARGETS:-} ]]; then read -r -a targets <<<"$FUZZ_TARGETS"; fi
 
 generator=() instrument=ON
-[[ -f $build/CMakeCache.txt ]] || generator=(-G Ninja)
+[[ -f $build/CMakeCache.txt ]] || generator=(-G Ninja -DGRIPPERLAB_SANITIZE_OPT=-O2)
 if [[ -f $build/CMakeCache.txt ]] && grep -q -E '^GRIPPERLAB_FUZZ:[A-Z]*=(ON|EDGES)$' "$build/CMakeCache.txt"; then
   instrument=$(sed -n -E 's/^GRIPPERLAB_FUZZ:[A-Z]*=//p' "$build/CMakeCache.txt")
 fi
