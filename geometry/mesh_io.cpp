@@ -41,7 +41,9 @@ std::string lower(std::string s) {
 // value type).
 struct PlyProperty {
   bool list = false;
-  std::string count_type, type;
+  std::string count_type, type, name;
+  // A face's list of corners: every value must name one of the file's vertices.
+  bool indices() const { return list && (name == "vertex_indices" || name == "vertex_index"); }
 };
 struct PlyElement {
   std::string name;
@@ -56,15 +58,27 @@ std::size_t ply_type_bytes(const std::string& t) {
   return 4;
 }
 
-// A PLY body checked against its header before assimp reads it, so that no count makes it allocate more than the file
-// holds (a list count of 3e18 in an ASCII face made assimp 5.2 ask for 3.3 GB: the mesh fuzzer's find). ASCII: one
-// element a line, each a number per scalar and, per list, a count c (a whole number) and c numbers. Binary: every
-// element's bytes, its lists' counts included, within the file.
+// A PLY body checked against its header before assimp reads it, so that no count or index makes it allocate more
+// than the file holds (the mesh fuzzer's finds: a list count of 3e18 in an ASCII face made assimp 5.2 ask for 3.3 GB,
+// and a face corner of 4.9e9 for 17.8 GB). ASCII: one element a line, each a number per scalar and, per list, a count
+// c (a whole number) and c numbers. Binary: every element's bytes, its lists' counts included, within the file.
+// Either way a face's corners (vertex_indices) are whole numbers below the vertex count.
 void check_ply_body(const std::filesystem::path& path, const std::string& bytes, std::istream& in, std::size_t at,
                     const std::string& format, const std::vector<PlyElement>& elements, int header_lines) {
   const auto fail = [&](const std::string& where, const std::string& why) {
     throw InputError(path.string() + ":" + where + ": PLY body: " + why +
-                     "; rule: the elements the header declares, each property's values in the file");
+                     "; rule: the elements the header declares, each property's values in the file, a face's "
+                     "corners below the vertex count");
+  };
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex" || e.name == "vertices") {
+      vertices = e.count;
+      break;
+    }
+  const auto bad_corner = [&](const PlyElement& e, std::uint64_t k, const std::string& value) {
+    return e.name + " " + std::to_string(k) + ": the corner '" + value.substr(0, 20) + "' is not a vertex index below " +
+           std::to_string(vertices);
   };
   if (format == "ascii") {  // from `in`, which stands at the body
     int n = header_lines;
@@ -87,7 +101,13 @@ void check_ply_body(const std::filesystem::path& path, const std::string& bytes,
             fail(std::to_string(n), e.name + " " + std::to_string(k) + ": the list count '" +
                                         (used < w.size() ? w[used].substr(0, 20) : std::string()) +
                                         "' is not a whole number below 10^9");
-          used += 1 + std::stoul(w[used]);
+          const std::size_t c = std::stoul(w[used]);
+          if (p.indices())
+            for (std::size_t i = used + 1; i < w.size() && i <= used + c; ++i)
+              if (w[i].find_first_not_of("0123456789") != std::string::npos || w[i].size() > 19 ||
+                  std::stoull(w[i]) >= vertices)
+                fail(std::to_string(n), bad_corner(e, k, w[i]));
+          used += 1 + c;
         }
         if (used > w.size())
           fail(std::to_string(n), e.name + " " + std::to_string(k) + " has " + std::to_string(w.size()) +
@@ -127,6 +147,11 @@ void check_ply_body(const std::filesystem::path& path, const std::string& bytes,
                    (c == std::numeric_limits<std::uint64_t>::max() ? std::string("a negative count")
                                                                      : std::to_string(c) + " values") +
                    " where " + std::to_string(bytes.size() - offset) + " bytes remain");
+        if (p.indices())
+          for (std::uint64_t i = 0; i < c; ++i)
+            if (const std::uint64_t v = read_count(offset + i * need, p.type); v >= vertices)
+              fail("byte " + std::to_string(offset + i * need),
+                   bad_corner(e, k, v == std::numeric_limits<std::uint64_t>::max() ? "negative" : std::to_string(v)));
         offset += static_cast<std::size_t>(c * need);
       }
 }
@@ -186,7 +211,7 @@ void check_ply_header(const std::filesystem::path& path, const std::string& byte
     } else if (w[0] == "property") {
       const bool list = w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) && kTypes.count(w[3]);
       if (elements.empty() || !(list || (w.size() == 3 && kTypes.count(w[1])))) fail(n, "property '" + line + "'");
-      elements.back().properties.push_back(list ? PlyProperty{true, w[2], w[3]} : PlyProperty{false, "", w[1]});
+      elements.back().properties.push_back(list ? PlyProperty{true, w[2], w[3], w[4]} : PlyProperty{false, "", w[1], w[2]});
     } else {
       fail(n, "'" + line.substr(0, 40) + "'");
     }

@@ -454,9 +454,16 @@ std::vector<CellEvaluation> ResultsDb::cell_evaluations(const std::string& cell_
 }
 
 std::vector<std::string> ResultsDb::cell_keys() const {
-  Statement s(db_, "SELECT key FROM cells ORDER BY experiment, ordinal, key");
+  // SQLite lets a primary key that is not an INTEGER be NULL, and one bound as a blob stays a blob: cell() could
+  // then not find the key it was given back.
+  Statement s(db_, "SELECT key, typeof(key) FROM cells ORDER BY experiment, ordinal, key");
   std::vector<std::string> v;
-  while (s.step()) v.push_back(s.text(0));
+  while (s.step()) {
+    if (s.text(1) != "text")
+      throw InputError(file_of(db_) + ": a cell's key is " + s.text(1) + " '" + s.text(0) +
+                       "'; rule: a results database gripperlab wrote, whose keys are texts (the file is damaged)");
+    v.push_back(s.text(0));
+  }
   return v;
 }
 

@@ -51,6 +51,7 @@ std::vector<Row> rows_of(const ResultsDb& db) {
   std::vector<Row> rows;
   for (const std::string& key : db.cell_keys()) {
     const std::optional<StoredCell> cell = db.cell(key);
+    GLAB_ASSERT(cell);  // cell_keys() gives only the keys of stored rows
     for (const CellEvaluation& link : db.cell_evaluations(key)) {
       std::optional<StoredEvaluation> e = db.evaluation(link.evaluation);
       if (!e) throw InputError(db.path().string() + ": cell " + key + " names evaluation " + link.evaluation +
@@ -185,6 +186,7 @@ nlohmann::json keyframes_json(const ResultsDb& db, const std::string& wanted) {
   std::vector<std::string> names;
   for (const std::string& key : db.cell_keys()) {
     std::optional<StoredCell> c = db.cell(key);
+    GLAB_ASSERT(c);  // cell_keys() gives only the keys of stored rows
     const std::string name = c->study + "/" + c->object + "/" + c->task + "/" + c->design;
     if (names.empty()) names.push_back(name);
     if (key == wanted || name == wanted) found.push_back(std::move(*c));

@@ -162,6 +162,38 @@ TEST(MeshIo, APlyBodyThatDoesNotHoldWhatItsHeaderSaysIsRefusedWithWhere) {
       << e;
 }
 
+// A face's corners name the file's vertices: a corner of 4,888,888,888 in an ASCII face made assimp ask for 17.8 GB
+// (the mesh fuzzer's find at 374,491 executions: regressions/mesh/ply-ascii-face-corner-of-4.9e9).
+TEST(MeshIo, APlyFaceCornerThatNamesNoVertexIsRefusedWithWhere) {
+  const auto dir = test::temp_dir();
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n";
+  for (const char* corner : {"4888888888", "3", "-1", "1.5", "99999999999999999999999"}) {
+    write_text(dir / "bad.ply", head + "3 0 1 " + corner + "\n");
+    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    EXPECT_NE(e.find("bad.ply:13: PLY body: face 0: the corner '" + std::string(corner).substr(0, 20) +
+                     "' is not a vertex index below 3"),
+              std::string::npos)
+        << e;
+  }
+  // Binary, little-endian ints: corners 0, 1, 3, then 0, 1, -1.
+  const std::string binary_head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                  "property float y\nproperty float z\nelement face 1\n"
+                                  "property list uchar int vertex_indices\nend_header\n";
+  const std::size_t first_corner = binary_head.size() + 36 + 1;
+  for (const auto& [last, shown] : {std::pair<std::string, std::string>{std::string("\x03\0\0\0", 4), "3"},
+                                    {std::string("\xff\xff\xff\xff", 4), "negative"}}) {
+    const std::string body = std::string(36, '\0') + "\x03" + std::string("\0\0\0\0\x01\0\0\0", 8) + last;
+    write_text(dir / "bad.ply", binary_head + body);
+    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    EXPECT_NE(e.find("bad.ply:byte " + std::to_string(first_corner + 8) + ": PLY body: face 0: the corner '" + shown +
+                     "' is not a vertex index below 3"),
+              std::string::npos)
+        << e;
+  }
+}
+
 TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
   const auto dir = test::temp_dir();
   write_text(dir / "empty.stl", "");

@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 
 #include <atomic>
+#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -282,6 +283,38 @@ TEST(ResultsDb, DamagedKeyframesAreAnErrorNamingTheFile) {
 
 // A damaged meshes row (a blob of the wrong length, indices past the vertices, a NaN) is an error naming the file and
 // the row, never an out-of-range read or an abort.
+// SQLite lets a TEXT primary key be NULL or a blob; the cell under such a key cannot be looked up by it (the
+// fuzzer's results_db target found the export reading the missing cell: regressions/results_db/a-cell-whose-key-*).
+TEST(ResultsDb, ACellWhoseKeyIsNotATextIsAnErrorNamingTheFile) {
+  const auto dir = test::temp_dir();
+  for (const char* damage : {"UPDATE cells SET key = NULL", "UPDATE cells SET key = CAST('c1' AS BLOB)"}) {
+    std::filesystem::remove(dir / "r.sqlite");
+    {
+      ResultsDb db(dir / "r.sqlite");
+      db.put_evaluation(evaluation("e1", 0.25), grasps(2));
+      db.put_cell(cell("c1", 0), {{"e1", {}}});
+      EXPECT_EQ(db.cell_keys(), std::vector<std::string>{"c1"});
+    }
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open((dir / "r.sqlite").c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, damage, nullptr, nullptr, nullptr), SQLITE_OK) << damage;
+    sqlite3_close(raw);
+    const ResultsDb db(dir / "r.sqlite", true);
+    for (int reader = 0; reader < 2; ++reader) {
+      try {
+        if (reader == 0) (void)db.cell_keys();
+        else db.export_csv(dir / "csv");
+        ADD_FAILURE() << damage << ": no error";
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("r.sqlite"), std::string::npos) << what;
+        EXPECT_NE(what.find(std::strstr(damage, "NULL") ? "null" : "blob"), std::string::npos) << what;
+        EXPECT_NE(what.find("damaged"), std::string::npos) << what;
+      }
+    }
+  }
+}
+
 TEST(ResultsDb, DamagedMeshesAreAnErrorNamingTheFileAndTheRow) {
   const auto dir = test::temp_dir();
   TriangleMesh m;
