@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -58,6 +59,23 @@ std::size_t ply_type_bytes(const std::string& t) {
   return 4;
 }
 
+// The first control or non-ASCII byte of a PLY text line (its header, or an ASCII body), or npos: assimp reads such
+// text up to a NUL and tokenizes it otherwise than a whitespace split (a body line holding "\x01\x00" and a header
+// whose property name held two bytes above 127 each made assimp 5.2 ask for 17.8 GB: the mesh fuzzer's finds).
+std::size_t first_non_text(const std::string& line) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const auto c = static_cast<unsigned char>(line[i]);
+    if ((c < 0x20 && c != '\t' && c != '\r') || c > 0x7e) return i;
+  }
+  return std::string::npos;
+}
+
+std::string byte_name(const std::string& line, std::size_t i) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(line[i]));
+  return "byte " + std::string(hex) + " at column " + std::to_string(i + 1);
+}
+
 // A PLY body checked against its header before assimp reads it, so that no count or index makes it allocate more
 // than the file holds (the mesh fuzzer's finds: a list count of 3e18 in an ASCII face made assimp 5.2 ask for 3.3 GB,
 // and a face corner of 4.9e9 for 17.8 GB). ASCII: one element a line, each a number per scalar and, per list, a count
@@ -89,6 +107,8 @@ void check_ply_body(const std::filesystem::path& path, const std::string& bytes,
         if (!std::getline(in, line))
           fail(std::to_string(n), "the file ends at " + e.name + " " + std::to_string(k) + " of " +
                                       std::to_string(e.count));
+        if (const std::size_t bad = first_non_text(line); bad != std::string::npos)
+          fail(std::to_string(n), e.name + " " + std::to_string(k) + ": " + byte_name(line, bad) + " is not text");
         std::istringstream words(line);
         std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
         std::size_t used = 0;
@@ -185,6 +205,7 @@ void check_ply_header(const std::filesystem::path& path, const std::string& byte
   for (int n = 2; n <= 10000; ++n) {
     if (!std::getline(in, line)) fail(n, "no end_header");
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (const std::size_t bad = first_non_text(line); bad != std::string::npos) fail(n, byte_name(line, bad) + " is not text");
     std::istringstream words(line);
     std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
     if (w.empty()) fail(n, "an empty line");

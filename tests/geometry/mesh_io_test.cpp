@@ -194,6 +194,27 @@ TEST(MeshIo, APlyFaceCornerThatNamesNoVertexIsRefusedWithWhere) {
   }
 }
 
+// A PLY header, and an ASCII body, are text: assimp reads up to a NUL and splits words otherwise than at whitespace
+// (a face line holding "\x01\x00", and a property name holding two bytes above 127, each made it ask for 17.8 GB:
+// regressions/mesh/ply-*-of-4.9e9 and ply-property-name-with-bytes-above-127).
+TEST(MeshIo, APlyTextLineWithAControlOrNonAsciiByteIsRefusedWithWhere) {
+  const auto dir = test::temp_dir();
+  const std::string vertex_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 1\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {vertex_head + "property list uchar int vertex\xa1\x9dndices\nend_header\n" + vertices + "3 0 1 2\n",
+       ":8: PLY header: byte 0xa1 at column 31 is not text"},
+      {vertex_head + "property list uchar int vertex_indices\nend_header\n" + vertices + std::string("3 0 1 2\x01\x00 7\n", 13),
+       ":13: PLY body: face 0: byte 0x01 at column 8 is not text"},
+  };
+  for (const auto& [text, expected] : cases) {
+    write_text(dir / "bad.ply", text);
+    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    EXPECT_NE(e.find("bad.ply" + expected), std::string::npos) << e;
+  }
+}
+
 TEST(MeshIo, BadFilesGiveOneLineErrorsNamingTheFile) {
   const auto dir = test::temp_dir();
   write_text(dir / "empty.stl", "");
