@@ -127,6 +127,12 @@ TEST(MeshIo, AMalformedPlyHeaderIsRefusedWithItsLine) {
   }
 }
 
+// The error of loading `text` as DIR/bad.ply.
+std::string ply_error(const std::filesystem::path& dir, const std::string& text) {
+  write_text(dir / "bad.ply", text);
+  return error_of([&] { load_mesh_file(dir / "bad.ply"); });
+}
+
 // The body is held to the header before assimp reads it: a list count of 3e18 in an ASCII face made assimp ask for
 // 3.3 GB (the mesh fuzzer's find, its regression file), and a binary list may not claim more bytes than remain.
 TEST(MeshIo, APlyBodyThatDoesNotHoldWhatItsHeaderSaysIsRefusedWithWhere) {
@@ -143,8 +149,7 @@ TEST(MeshIo, APlyBodyThatDoesNotHoldWhatItsHeaderSaysIsRefusedWithWhere) {
       {"ply\nformat ascii 1.0\nelement vertex 3\nend_header\n", ":4: PLY header: element vertex has no property"},
   };
   for (const auto& [text, expected] : cases) {
-    write_text(dir / "bad.ply", text);
-    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    const std::string e = ply_error(dir, text);
     EXPECT_NE(e.find("bad.ply" + expected), std::string::npos) << e;
   }
   // Binary: one face whose int count says 2^30 indices, in a file of a few bytes.
@@ -154,8 +159,7 @@ TEST(MeshIo, APlyBodyThatDoesNotHoldWhatItsHeaderSaysIsRefusedWithWhere) {
   const std::size_t body = binary.size();
   binary += std::string(36, '\0');
   binary += std::string("\0\0\0\x40", 4) + std::string(12, '\0');
-  write_text(dir / "bad.ply", binary);
-  const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+  const std::string e = ply_error(dir, binary);
   EXPECT_NE(e.find("bad.ply:byte " + std::to_string(body + 36) + ": PLY body: face 0: a list of 1073741824 values "
                    "where 12 bytes remain"),
             std::string::npos)
@@ -170,8 +174,7 @@ TEST(MeshIo, APlyFaceCornerThatNamesNoVertexIsRefusedWithWhere) {
                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
                            "0 0 0\n1 0 0\n0 1 0\n";
   for (const char* corner : {"4888888888", "3", "-1", "1.5", "99999999999999999999999"}) {
-    write_text(dir / "bad.ply", head + "3 0 1 " + corner + "\n");
-    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    const std::string e = ply_error(dir, head + "3 0 1 " + corner + "\n");
     EXPECT_NE(e.find("bad.ply:13: PLY body: face 0: the corner '" + std::string(corner).substr(0, 20) +
                      "' is not a vertex index below 3"),
               std::string::npos)
@@ -185,8 +188,7 @@ TEST(MeshIo, APlyFaceCornerThatNamesNoVertexIsRefusedWithWhere) {
   for (const auto& [last, shown] : {std::pair<std::string, std::string>{std::string("\x03\0\0\0", 4), "3"},
                                     {std::string("\xff\xff\xff\xff", 4), "negative"}}) {
     const std::string body = std::string(36, '\0') + "\x03" + std::string("\0\0\0\0\x01\0\0\0", 8) + last;
-    write_text(dir / "bad.ply", binary_head + body);
-    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    const std::string e = ply_error(dir, binary_head + body);
     EXPECT_NE(e.find("bad.ply:byte " + std::to_string(first_corner + 8) + ": PLY body: face 0: the corner '" + shown +
                      "' is not a vertex index below 3"),
               std::string::npos)
@@ -209,8 +211,7 @@ TEST(MeshIo, APlyTextLineWithAControlOrNonAsciiByteIsRefusedWithWhere) {
        ":13: PLY body: face 0: byte 0x01 at column 8 is not text"},
   };
   for (const auto& [text, expected] : cases) {
-    write_text(dir / "bad.ply", text);
-    const std::string e = error_of([&] { load_mesh_file(dir / "bad.ply"); });
+    const std::string e = ply_error(dir, text);
     EXPECT_NE(e.find("bad.ply" + expected), std::string::npos) << e;
   }
 }
