@@ -60,8 +60,8 @@ std::size_t ply_type_bytes(const std::string& t) {
 }
 
 // The first control or non-ASCII byte of a PLY text line (its header, or an ASCII body), or npos: assimp reads such
-// text up to a NUL and tokenizes it otherwise than a whitespace split (a body line holding "\x01\x00" and a header
-// whose property name held two bytes above 127 each made assimp 5.2 ask for 17.8 GB: the mesh fuzzer's finds).
+// text up to a NUL and tokenizes it otherwise than a whitespace split (a face line holding "\x01\x00" made assimp 5.2
+// ask for 17.8 GB, whatever the list's property was named: the mesh fuzzer's finds).
 std::size_t first_non_text(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const auto c = static_cast<unsigned char>(line[i]);

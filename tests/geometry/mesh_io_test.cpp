@@ -197,7 +197,7 @@ TEST(MeshIo, APlyFaceCornerThatNamesNoVertexIsRefusedWithWhere) {
 }
 
 // A PLY header, and an ASCII body, are text: assimp reads up to a NUL and splits words otherwise than at whitespace
-// (a face line holding "\x01\x00", and a property name holding two bytes above 127, each made it ask for 17.8 GB:
+// (a face line holding "\x01\x00" made it ask for 17.8 GB, under a property name of bytes above 127 as well:
 // regressions/mesh/ply-*-of-4.9e9 and ply-property-name-with-bytes-above-127).
 TEST(MeshIo, APlyTextLineWithAControlOrNonAsciiByteIsRefusedWithWhere) {
   const auto dir = test::temp_dir();
