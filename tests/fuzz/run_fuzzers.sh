@@ -8,6 +8,8 @@
 # FUZZ_TARGETS="mesh scene" runs only those targets; FUZZ_JOBS=N runs N at a time (default: one a core).
 # FUZZ_WORKERS=N runs each target as N processes on its one corpus folder (libFuzzer reloads it every second), with
 # seeds 1..N and 10^6/N executions each, and counts their sum: for a target too slow for a night on one core.
+# FUZZ_RESUME=1 goes on from the corpus a run left in BUILD_DIR, with new seeds, for the executions still short of
+# 10^6: BUILD_DIR/fuzz-NAME.count keeps each run's count, and the line gives their sum (a long run over several nights).
 # A new BUILD_DIR gets libFuzzer's whole instrumentation (GRIPPERLAB_FUZZ=ON) and -O2, for long runs; a folder configured
 # with GRIPPERLAB_FUZZ already keeps its own (./setup.sh test runs the bounded pass in its sanitizer tree, EDGES).
 set -euo pipefail
@@ -27,7 +29,11 @@ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCM
   -DGRIPPERLAB_FUZZ="$instrument" -DGRIPPERLAB_SIMBODY_PREFIX="$prefix" >/dev/null
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target write_seed_corpus "${targets[@]/#/fuzz_}"
 corpus="$build/fuzz-corpus"
-for t in "${targets[@]}"; do rm -rf "${corpus:?}/$t" "$build/fuzz-work/$t" "$build/fuzz-artifacts/$t-"*; done
+resume=${FUZZ_RESUME:-}
+for t in "${targets[@]}"; do
+  rm -rf "${corpus:?}/$t"
+  [[ -n $resume ]] || rm -rf "$build/fuzz-work/$t" "$build/fuzz-artifacts/$t-"* "$build/fuzz-$t.count"
+done
 mkdir -p "$build/fuzz-artifacts"
 "$build/tests/write_seed_corpus" "$corpus"
 
@@ -38,12 +44,17 @@ export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp"
 workers=${FUZZ_WORKERS:-1}
 log_of() { if (($2 == 1)); then echo "$build/fuzz-$1.log"; else echo "$build/fuzz-$1-$2.log"; fi; }  # target, worker
 run_target() {
-  local t=$1 work="$build/fuzz-work/$1" log="$build/fuzz-$1.log" status=0 runs=0 kind f k n pids=()
+  local t=$1 work="$build/fuzz-work/$1" log="$build/fuzz-$1.log" count="$build/fuzz-$1.count" status=0 runs=0 kind f k n
+  local pids=() before=0 earlier=0
   mkdir -p "$work"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
   cp "$corpus/$t"/* "$work/"
   if [[ -d "$root/tests/fuzz/regressions/$t" ]]; then cp "$root/tests/fuzz/regressions/$t"/* "$work/" 2>/dev/null || true; fi
+  if [[ -f $count ]]; then  # earlier runs on this corpus: their executions, and seeds after theirs
+    while read -r n; do before=$((before + n)) earlier=$((earlier + 1)); done <"$count"
+  fi
+  local left=$((before < 1000000 ? 1000000 - before : 0))
   for ((k = 1; k <= workers; ++k)); do
-    "$build/tests/fuzz_$t" -seed="$k" -runs=$(((1000000 + workers - 1) / workers)) -max_total_time="$seconds" \
+    "$build/tests/fuzz_$t" -seed="$((earlier * workers + k))" -runs=$(((left + workers - 1) / workers)) -max_total_time="$seconds" \
       -timeout=20 -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" \
       "$work" >"$(log_of "$t" "$k")" 2>&1 &
     pids+=("$!")
@@ -59,9 +70,11 @@ run_target() {
   for kind in crash leak timeout oom; do
     for f in "$build/fuzz-artifacts/$t-$kind-"*; do [[ -e $f ]] && found+=("$f"); done
   done
-  local by=""
+  echo "$runs" >>"$count"
+  local by="" sum=""
   ((workers == 1)) || by=" by $workers processes"
-  echo "fuzz $t: $runs executions$by in $seconds s, ${#found[@]} crashes"
+  ((earlier == 0)) || sum=" ($((before + runs)) on this corpus over $((earlier + 1)) runs)"
+  echo "fuzz $t: $runs executions$by in $seconds s$sum, ${#found[@]} crashes"
   if ((status != 0 || ${#found[@]} > 0)); then
     mkdir -p "$root/tests/fuzz/regressions/$t"
     for f in "${found[@]}"; do cp "$f" "$root/tests/fuzz/regressions/$t/"; done
