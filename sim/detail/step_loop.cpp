@@ -63,9 +63,16 @@ bool StepLoop::stop_with(Outcome o, std::string why) {
 }
 
 bool StepLoop::step() {
-  // An impact (a touching point approaching faster than impact_speed) is stepped explicitly, so that the contact law,
-  // resolved in sub-steps, sets its restitution; anything else implicitly, in one step (implicit_forces.hpp).
-  const bool implicit = set_.implicit && sys_.contact->approach_speed() <= set_.impact_speed;
+  // With `implicit`, three kinds of step stay explicit. An impact (a touching point approaching faster than
+  // impact_speed), so that the contact law, resolved in sub-steps, sets its restitution. Every step before the close:
+  // there the arm's prescribed path drives free bodies into one another and the table, and the guards judge the peaks
+  // of those transients (press_limit, jam_limit), which a step longer than the contact's own time damps (backward
+  // Euler) and samples too coarsely. And a step with a neighbour moving on its own, touching neither the gripper nor
+  // the target: how far it slides, tips or rolls is an outcome (interference), and backward Euler's damping cuts it
+  // short. One carried along with the object moves with the hand. The rest of the close, lift and hold, the hand
+  // and what it holds, go implicitly, a step each.
+  const bool implicit = set_.implicit && now().getTime() >= command_.close_start &&
+                        sys_.contact->approach_speed() <= set_.impact_speed && neighbours_still();
   direct_step_.set_correction(implicit ? &implicit_ : nullptr);
   sys_.contact->set_implicit_step(implicit ? set_.step : 0);
   // An explicit step goes in pieces of at most explicit_step, each split into equal sub-steps where the contact is
@@ -95,9 +102,24 @@ bool StepLoop::step() {
       }
       sys_.contact->commit(now());
     }
+    // The guards look at every piece's end, so that a transient is judged as often as at an explicit step.
+    if (piece < pieces && !guards_pass()) return false;
   }
   if (!guards_pass()) return false;
   if (recorder_) recorder_->after_step(now());
+  return true;
+}
+
+bool StepLoop::neighbours_still() const {
+  const SimTK::State& s = now();
+  for (std::size_t i = 0; i < sys_.neighbours.size(); ++i) {
+    const std::vector<int>& held = sys_.pairs.neighbour_held[i];
+    if (std::any_of(held.begin(), held.end(), [&](int p) { return sys_.contact->pair_touching(p); })) continue;
+    const SimTK::Vector& u = sys_.neighbours[i].getUAsVector(s);  // a free mobilizer's: w then v of its origin, in W
+    const ContactGeometry& g = sys_.model.neighbours[i];
+    const double w = SimTK::Vec3(u[0], u[1], u[2]).norm(), v = SimTK::Vec3(u[3], u[4], u[5]).norm();
+    if (v + w * (g.bound_centre.norm() + g.bound_radius) > set_.impact_speed) return false;  // bounds every point's
+  }
   return true;
 }
 

@@ -63,6 +63,8 @@ class StepLoop {
   std::array<std::size_t, 4> phase_steps() const;
 
  private:
+  // No neighbour that touches neither the gripper nor the target moves faster than impact_speed at any point.
+  bool neighbours_still() const;
   bool guards_pass();
   bool stop_with(Outcome o, std::string why);
   std::string pair_text(int pair, const char* verb) const;  // "the right finger touched the table"

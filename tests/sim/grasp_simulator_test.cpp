@@ -108,19 +108,26 @@ TEST(GraspSimulator, ObjectPastTheTableEdgeFallsFreely) {
 
 // Fingers whose opening (20 mm) is narrower than the cylinder (40 mm) come down on its top face: the arm drives it
 // into the table, which is a collision, not a physics failure.
+// The same with the implicit step, which steps the approach explicitly (step_loop.cpp): a 1 ms step that took it
+// implicitly blew up here.
 TEST(GraspSimulator, PressingAnObjectIntoTheTableIsCollision) {
-  Reference ref;
-  ref.gripper.design.stroke = 0.02;
-  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-  X_WG.linear().col(0) = Eigen::Vector3d::UnitY();   // closing along y
-  X_WG.linear().col(1) = Eigen::Vector3d::UnitX();
-  X_WG.linear().col(2) = -Eigen::Vector3d::UnitZ();  // approaching from above
-  X_WG.translation() << 0, 0, 0.03;
-  const GraspRecord r = ref.run(X_WG);
-  EXPECT_EQ(r.outcome, Outcome::collision) << outcome_name(r.outcome) << ": " << r.end_reason;
-  EXPECT_NE(r.end_reason.find("pressed the object '"), std::string::npos) << r.end_reason;
-  EXPECT_NE(r.end_reason.find("' into the table"), std::string::npos) << r.end_reason;
-  EXPECT_EQ(r.close_start, 0.0);  // stopped during the approach
+  for (const bool implicit : {false, true}) {
+    Reference ref;
+    ref.gripper.design.stroke = 0.02;
+    ref.settings.implicit = implicit;
+    if (implicit) ref.settings.step = 1e-3;
+    Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+    X_WG.linear().col(0) = Eigen::Vector3d::UnitY();   // closing along y
+    X_WG.linear().col(1) = Eigen::Vector3d::UnitX();
+    X_WG.linear().col(2) = -Eigen::Vector3d::UnitZ();  // approaching from above
+    X_WG.translation() << 0, 0, 0.03;
+    const GraspRecord r = ref.run(X_WG);
+    const char* which = implicit ? "implicit 1 ms" : "explicit";
+    EXPECT_EQ(r.outcome, Outcome::collision) << which << ", " << outcome_name(r.outcome) << ": " << r.end_reason;
+    EXPECT_NE(r.end_reason.find("pressed the object '"), std::string::npos) << which << ": " << r.end_reason;
+    EXPECT_NE(r.end_reason.find("' into the table"), std::string::npos) << which << ": " << r.end_reason;
+    EXPECT_EQ(r.close_start, 0.0) << which;  // stopped during the approach
+  }
 }
 
 // Fingers moulded around the cylinder touch it over a whole half-cylinder each: a contact far stiffer than the
@@ -203,7 +210,8 @@ TEST(GraspSimulator, VGrooveCentresAnOffCentreCylinderAndFlatFingersDoNot) {
 // Stability as the step grows (the implicit step, sim/detail/implicit_forces.hpp): the reference grasp, with flat
 // fingers and with the V groove 4 mm off centre, ends the same at 0.5, 1 and 2 ms steps: the same outcome, the object
 // in the hand within 1 mm and 1 deg of the 0.5 ms run's pose (half the alignment index's kernel, 2 mm and 4 deg), the
-// difference shrinking with the step (the step is first order), and the 2 ms run in a quarter of the steps.
+// difference shrinking with the step (the step is first order), and the 2 ms run's close, lift and hold in a quarter
+// of the steps (its approach is explicit, in the same steps as the 0.5 ms run's).
 TEST(GraspSimulator, TheSameGraspEndsTheSameAtHalfOneAndTwoMillisecondSteps) {
   for (const bool groove : {false, true}) {
     Eigen::Isometry3d X_WG = Reference::side_grasp();
@@ -230,7 +238,10 @@ TEST(GraspSimulator, TheSameGraspEndsTheSameAtHalfOneAndTwoMillisecondSteps) {
       EXPECT_LT(turned, 1 * 3.14159265358979 / 180) << (groove ? "groove, " : "flat, ") << steps[i] << " s";
     }
     EXPECT_LT(moved_by[1], moved_by[2]) << (groove ? "groove" : "flat");
-    EXPECT_LT(r[2].steps, r[0].steps / 3);
+    // The approach is stepped explicitly at any step (step_loop.cpp); the close, lift and hold are the implicit ones.
+    auto after_approach = [](const GraspRecord& g) { return g.phase_steps[1] + g.phase_steps[2] + g.phase_steps[3]; };
+    EXPECT_LT(after_approach(r[2]), after_approach(r[0]) / 3)
+        << r[2].phase_steps[0] << " " << r[2].phase_steps[1] << " " << r[2].phase_steps[2] << " " << r[2].phase_steps[3];
   }
 }
 
@@ -249,6 +260,7 @@ TEST(GraspSimulator, DirectStepIsSimbodysSemiExplicitEulerBitForBit) {
           ref.gripper.design, *ref.scene.target.mesh, ref.scene.target.X_WO.inverse() * X_WG, 0.01));
     GraspRecord r[2];
     ref.settings.implicit = false;  // Simbody's integrator steps explicitly
+    ref.settings.step = 0.5e-3;
     for (const Stepper stepper : {Stepper::direct, Stepper::simbody_integrator}) {
       ref.settings.stepper = stepper;
       r[stepper == Stepper::direct ? 0 : 1] = ref.run(X_WG);
