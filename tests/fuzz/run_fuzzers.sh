@@ -49,12 +49,18 @@ run_target() {
   mkdir -p "$work"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
   cp "$corpus/$t"/* "$work/"
   if [[ -d "$root/tests/fuzz/regressions/$t" ]]; then cp "$root/tests/fuzz/regressions/$t"/* "$work/" 2>/dev/null || true; fi
-  if [[ -f $count ]]; then  # earlier runs on this corpus: their executions, and seeds after theirs
+  if [[ -f $count ]]; then  # earlier runs on this corpus: their executions
     while read -r n; do before=$((before + n)) earlier=$((earlier + 1)); done <"$count"
   fi
   local left=$((before < 1000000 ? 1000000 - before : 0))
+  if ((left == 0)); then
+    echo "fuzz $t: $before executions on this corpus over $earlier runs already, 0 crashes (nothing left to run)"
+    return 0
+  fi
+  # Seeds before + 1 .. before + N: each process runs at least its corpus once, so an earlier run's seeds are at most
+  # `before`, whatever its worker count, and a first run gets libFuzzer's seeds 1 .. N.
   for ((k = 1; k <= workers; ++k)); do
-    "$build/tests/fuzz_$t" -seed="$((earlier * workers + k))" -runs=$(((left + workers - 1) / workers)) -max_total_time="$seconds" \
+    "$build/tests/fuzz_$t" -seed="$((before + k))" -runs=$(((left + workers - 1) / workers)) -max_total_time="$seconds" \
       -timeout=20 -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" \
       "$work" >"$(log_of "$t" "$k")" 2>&1 &
     pids+=("$!")
