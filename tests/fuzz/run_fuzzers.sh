@@ -45,7 +45,7 @@ workers=${FUZZ_WORKERS:-1}
 log_of() { if (($2 == 1)); then echo "$build/fuzz-$1.log"; else echo "$build/fuzz-$1-$2.log"; fi; }  # target, worker
 run_target() {
   local t=$1 work="$build/fuzz-work/$1" log="$build/fuzz-$1.log" count="$build/fuzz-$1.count" status=0 runs=0 kind f k n
-  local pids=() before=0 earlier=0
+  local pids=() before=0 earlier=0 t0=$EPOCHSECONDS
   mkdir -p "$work"  # libFuzzer adds the inputs it finds to the first corpus folder: a copy, not the seeds
   cp "$corpus/$t"/* "$work/"
   if [[ -d "$root/tests/fuzz/regressions/$t" ]]; then cp "$root/tests/fuzz/regressions/$t"/* "$work/" 2>/dev/null || true; fi
@@ -80,7 +80,7 @@ run_target() {
   local by="" sum=""
   ((workers == 1)) || by=" by $workers processes"
   ((earlier == 0)) || sum=" ($((before + runs)) on this corpus over $((earlier + 1)) runs)"
-  echo "fuzz $t: $runs executions$by in $seconds s$sum, ${#found[@]} crashes"
+  echo "fuzz $t: $runs executions$by in $((EPOCHSECONDS - t0)) s (bound $seconds s)$sum, ${#found[@]} crashes"
   if ((status != 0 || ${#found[@]} > 0)); then
     mkdir -p "$root/tests/fuzz/regressions/$t"
     for f in "${found[@]}"; do cp "$f" "$root/tests/fuzz/regressions/$t/"; done
