@@ -54,7 +54,7 @@ run_target() {
   fi
   local left=$((before < 1000000 ? 1000000 - before : 0))
   if ((left == 0)); then
-    echo "fuzz $t: $before executions on this corpus over $earlier runs already, 0 crashes (nothing left to run)"
+    echo "fuzz $t: $before executions on this corpus over $earlier runs already, nothing left to run (their crashes are in their own lines)"
     return 0
   fi
   # Seeds before + 1 .. before + N: each process runs at least its corpus once, so an earlier run's seeds are at most
