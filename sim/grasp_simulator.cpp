@@ -256,6 +256,14 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG, std::vec
   const double lift_end = rec.hold_start = path.lift_start + set.lift_height / set.lift_speed;
   if (!loop.run_until(lift_end)) return finish(loop.stop());
   frames.mark(loop.now(), KeyframeEvent::lifted);
+  // Interference (eq. 4) is taken when the lift ends, where the original implementation ends its experiment
+  // (docs/physics.md, "Protocol"): how far the approach, close and lift moved the neighbours. Taken when the hold
+  // ends, it would depend on how soon the object comes to rest, while pushed neighbours roll on.
+  for (std::size_t i = 0; i < sys.neighbours.size(); ++i) {
+    const Eigen::Isometry3d lifted = sys.X_WN(loop.now(), i);
+    rec.interference += (lifted.translation() - neighbours_before[i].translation()).norm() +
+                        Eigen::AngleAxisd(lifted.linear() * neighbours_before[i].linear().transpose()).angle();
+  }
   loop.begin_phase(3);
   Hold h;
   if (!hold(sys, loop, lift_end, h)) return finish(loop.stop());
@@ -265,11 +273,6 @@ GraspRecord GraspSimulator::simulate_run(const Eigen::Isometry3d& X_WG, std::vec
   rec.slip = (rec.X_GO_after.translation() - X_GO_closed.translation()).norm();
   rec.hold_creep = h.settled ? (rec.X_GO_after.translation() - h.X_GO_settled.translation()).norm() : 0.0;
   rec.lift_gain = sys.X_WO(end).translation().z() - p_target0.z();
-  for (std::size_t i = 0; i < sys.neighbours.size(); ++i) {
-    const Eigen::Isometry3d after = sys.X_WN(end, i);
-    rec.interference += (after.translation() - neighbours_before[i].translation()).norm() +
-                        Eigen::AngleAxisd(after.linear() * neighbours_before[i].linear().transpose()).angle();
-  }
   record_contacts(rec, sys, end);
   rec.touching_right = sys.contact->pair_touching(sys.pairs.right_object);
   rec.touching_left = sys.contact->pair_touching(sys.pairs.left_object);

@@ -68,8 +68,9 @@ bool StepLoop::step() {
   // there the arm's prescribed path drives free bodies into one another and the table, and the guards judge the peaks
   // of those transients (press_limit, jam_limit), which a step longer than the contact's own time damps (backward
   // Euler) and samples too coarsely. And a step with a neighbour moving on its own, touching neither the gripper nor
-  // the target: how far it slides, tips or rolls is an outcome (interference), and backward Euler's damping cuts it
-  // short. One carried along with the object moves with the hand. The rest of the close, lift and hold, the hand
+  // the target: how far it slides, tips or rolls by the lift's end is an outcome (interference), and backward Euler's
+  // damping cuts it short; without this rule a tumbling neighbour can also blow up at its next impact
+  // (docs/performance.md). One carried along with the object moves with the hand. The rest of the close, lift and hold, the hand
   // and what it holds, go implicitly, a step each.
   const bool implicit = set_.implicit && now().getTime() >= command_.close_start &&
                         sys_.contact->approach_speed() <= set_.impact_speed && neighbours_still();

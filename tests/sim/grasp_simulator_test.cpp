@@ -172,6 +172,22 @@ TEST(GraspSimulator, ShovingANeighbourIsInterference) {
   EXPECT_EQ(lenient.outcome, Outcome::success) << lenient.end_reason;
 }
 
+// Interference (eq. 4) is measured when the lift ends (docs/physics.md, "Protocol"). A neighbour standing past the
+// table's edge falls freely from the start, without turning: the record's sum is its fall by then, 1/2 g t^2 at the
+// hold's start, not at the run's end (the reference script holds 0.5 s: another metre or so of fall).
+TEST(GraspSimulator, InterferenceIsMeasuredWhenTheLiftEnds) {
+  Reference ref;
+  SceneObject neighbour = ref.scene.target;
+  neighbour.X_WO.translation() << 0, 2.0, 0;  // over air, far past the table's edge
+  ref.scene.neighbours.push_back(neighbour);
+  const GraspRecord r = GraspSimulator(ref.scene, ref.gripper, ref.settings, 1e6).simulate(Reference::side_grasp());
+  ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
+  const double at_lift_end = 0.5 * 9.81 * r.hold_start * r.hold_start;
+  const double at_end = 0.5 * 9.81 * r.sim_time * r.sim_time;
+  EXPECT_NEAR(r.interference, at_lift_end, 0.01 * at_lift_end);
+  EXPECT_GT(at_end - at_lift_end, 0.5);
+}
+
 // A neighbour too heavy to push (static friction 0.4 x 50 kg x g = 196 N, far beyond what a finger's contact gives at
 // the press limit) does not give way: the arm's path drives the finger into it, a collision, not an interference.
 TEST(GraspSimulator, DrivingIntoANeighbourThatCannotGiveWayIsCollision) {
