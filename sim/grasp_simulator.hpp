@@ -30,14 +30,14 @@ const char* outcome_name(Outcome o);
 enum class Stepper { direct, simbody_integrator };
 
 struct SimulationSettings {
-  double step = 0.5e-3;           // s
+  double step = 1e-3;             // s; with `implicit` the physics tests hold from 0.5 to 2 ms
   Stepper stepper = Stepper::direct;
-  // Off (the default): Simbody's semi-explicit Euler, split into sub-steps where the contact is too stiff for the
-  // step. On: the contact's and the fingers' stiffness and damping taken linearly implicitly
-  // (sim/detail/implicit_forces.hpp), no sub-steps, except at impacts (impact_speed), which are stepped explicitly.
-  // Needs the direct stepper. docs/physics.md gives its stability argument and how far its outcomes are from the
-  // explicit step's (not yet close enough to be the default).
-  bool implicit = false;
+  // On (the default): from the close on, the contact's and the fingers' stiffness and damping taken linearly
+  // implicitly (sim/detail/implicit_forces.hpp), a step without sub-steps; impacts and every step before the close
+  // are explicit, in pieces of explicit_step. Needs the direct stepper. Off: Simbody's semi-explicit Euler
+  // throughout, split into sub-steps where the contact is too stiff for the step (the step before
+  // gripperlab-sim-22 was 0.5 ms). docs/physics.md gives the stability argument and how the two steps compare.
+  bool implicit = true;
   double impact_speed = 0.02;     // m/s: with `implicit`, a step that starts with a touching point approaching faster
                                   // (or one about to touch) is an impact, taken explicitly so that the contact law,
                                   // resolved in sub-steps, sets its restitution

@@ -32,14 +32,18 @@ struct BenchArgs {
   std::string scenario = "all";
   std::string mujoco, ode;
   bool verbose = false;
-  double implicit_step = 0;  // s; 0: the default explicit step
+  double implicit_step = 0;  // s; 0: the default step
+  double explicit_step = 0;  // s; 0: the default (implicit) step
 };
 
-// The settings a scenario runs with: its own, or with --implicit-step the linearly implicit step at that step.
+// The settings a scenario runs with: its own, or the step --implicit-step or --explicit-step asks for.
 SimulationSettings bench_settings(SimulationSettings s, const BenchArgs& args) {
   if (args.implicit_step > 0) {
     s.implicit = true;
     s.step = args.implicit_step;
+  } else if (args.explicit_step > 0) {
+    s.implicit = false;
+    s.step = args.explicit_step;
   }
   return s;
 }
@@ -230,9 +234,14 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--mujoco", args->mujoco, "The MuJoCo peer program (grasp_mj) to run on the reference batch");
   cmd->add_option("--ode", args->ode, "The ODE peer program (grasp_ode) to run on the reference batch");
   cmd->add_flag("--verbose", args->verbose, "One line per grasp");
-  cmd->add_option("--implicit-step", args->implicit_step,
-                  "Run ours with the linearly implicit step at this step (s), instead of the explicit 0.5 ms step")
-      ->check(CLI::Range(1e-5, 5e-3));
+  auto* implicit = cmd->add_option("--implicit-step", args->implicit_step,
+                                   "Run ours with the linearly implicit step at this step (s), instead of 1 ms")
+                       ->check(CLI::Range(1e-5, 5e-3));
+  cmd->add_option("--explicit-step", args->explicit_step,
+                  "Run ours with the explicit step (semi-explicit Euler, sub-stepped) at this step (s), e.g. 5e-4 as "
+                  "before gripperlab-sim-22")
+      ->check(CLI::Range(1e-5, 5e-3))
+      ->excludes(implicit);
   cmd->callback([args] { run(*args); });
 }
 

@@ -154,12 +154,8 @@ void GraspSystem::add_contact() {
     neighbour_bodies.push_back(b);
     const std::string name = "the neighbour '" + scene.neighbours[i].name + "'";
     pairs.support.push_back(pair(b, ContactForces::kTable, set.object_table, name, "the table"));
-    std::vector<int>& held = pairs.neighbour_held.emplace_back();
-    for (const auto& [g, gname] : gripper) {
-      pairs.gripper_free.push_back(pair(g, b, set.finger_object, gname, name));
-      held.push_back(pairs.gripper_free.back());
-    }
-    held.push_back(pair(b_target, b, set.object_object, target_name, name));
+    for (const auto& [g, gname] : gripper) pairs.gripper_free.push_back(pair(g, b, set.finger_object, gname, name));
+    pair(b_target, b, set.object_object, target_name, name);
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const int b = contact->add_body(obstacles[i].getMobilizedBodyIndex(), &m.obstacles[i]);

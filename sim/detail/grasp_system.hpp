@@ -67,7 +67,6 @@ struct GraspPairs {
   std::vector<int> support;        // objects against the table and fixed obstacles
   std::vector<int> gripper_fixed;  // the gripper against the table and fixed obstacles
   std::vector<int> gripper_free;   // a finger or the base against the target or a neighbour
-  std::vector<std::vector<int>> neighbour_held;  // per neighbour: its pairs with the gripper and the target
   // Per pair, its two bodies as a reader names them ("the right finger", "the object 'rotorcap'", "the table"), for
   // the reasons a guard gives.
   std::vector<std::array<std::string, 2>> names;

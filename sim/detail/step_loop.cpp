@@ -63,17 +63,15 @@ bool StepLoop::stop_with(Outcome o, std::string why) {
 }
 
 bool StepLoop::step() {
-  // With `implicit`, three kinds of step stay explicit. An impact (a touching point approaching faster than
-  // impact_speed), so that the contact law, resolved in sub-steps, sets its restitution. Every step before the close:
-  // there the arm's prescribed path drives free bodies into one another and the table, and the guards judge the peaks
-  // of those transients (press_limit, jam_limit), which a step longer than the contact's own time damps (backward
-  // Euler) and samples too coarsely. And a step with a neighbour moving on its own, touching neither the gripper nor
-  // the target: how far it slides, tips or rolls by the lift's end is an outcome (interference), and backward Euler's
-  // damping cuts it short; without this rule a tumbling neighbour can also blow up at its next impact
-  // (docs/performance.md). One carried along with the object moves with the hand. The rest of the close, lift and hold, the hand
-  // and what it holds, go implicitly, a step each.
-  const bool implicit = set_.implicit && now().getTime() >= command_.close_start &&
-                        sys_.contact->approach_speed() <= set_.impact_speed && neighbours_still();
+  // With `implicit`, two kinds of step stay explicit. An impact (a touching point approaching faster than
+  // impact_speed, or one about to touch), so that the contact law, resolved in sub-steps, sets its restitution. And
+  // every step before the close: there the arm's prescribed path drives free bodies into one another and the table,
+  // and the guards judge the peaks of those transients (press_limit, jam_limit), which a step longer than the
+  // contact's own time damps (backward Euler) and samples too coarsely. The close, lift and hold go implicitly, a
+  // step each, neighbours included: interference is measured when the lift ends (grasp_simulator.cpp), and Fig. 14's
+  // interference counts are the explicit step's (docs/performance.md).
+  const bool after_close = set_.implicit && now().getTime() >= command_.close_start;
+  const bool implicit = after_close && sys_.contact->approach_speed() <= set_.impact_speed;
   direct_step_.set_correction(implicit ? &implicit_ : nullptr);
   sys_.contact->set_implicit_step(implicit ? set_.step : 0);
   // An explicit step goes in pieces of at most explicit_step, each split into equal sub-steps where the contact is
@@ -90,7 +88,11 @@ bool StepLoop::step() {
     const double p1 = piece == pieces ? t0 + set_.step : t0 + set_.step * piece / pieces;
     stiffness_rate_ = std::max(sys_.contact->stiffness_rate(), 0.99 * stiffness_rate_);
     const double omega_h = std::sqrt(stiffness_rate_) * length;
-    const int substeps = implicit ? 1 : std::clamp(static_cast<int>(std::ceil(omega_h / 1.2)), 1, kMaxSubsteps);
+    // With `implicit`, an impact's sub-steps after the close begins also keep each one's travel into contact within
+    // kImpactDepth: the contact it strikes is not yet among those whose stiffness sets omega_h.
+    const double into = after_close ? sys_.contact->approach_speed() * length / kImpactDepth : 0;
+    const int substeps =
+        implicit ? 1 : std::clamp(static_cast<int>(std::ceil(std::max(omega_h / 1.2, into))), 1, kMaxSubsteps);
     for (int k = 1; k <= substeps; ++k) {
       const double t1 = k == substeps ? p1 : p0 + length * k / substeps;
       try {
@@ -108,19 +110,6 @@ bool StepLoop::step() {
   }
   if (!guards_pass()) return false;
   if (recorder_) recorder_->after_step(now());
-  return true;
-}
-
-bool StepLoop::neighbours_still() const {
-  const SimTK::State& s = now();
-  for (std::size_t i = 0; i < sys_.neighbours.size(); ++i) {
-    const std::vector<int>& held = sys_.pairs.neighbour_held[i];
-    if (std::any_of(held.begin(), held.end(), [&](int p) { return sys_.contact->pair_touching(p); })) continue;
-    const SimTK::Vector& u = sys_.neighbours[i].getUAsVector(s);  // a free mobilizer's: w then v of its origin, in W
-    const ContactGeometry& g = sys_.model.neighbours[i];
-    const double w = SimTK::Vec3(u[0], u[1], u[2]).norm(), v = SimTK::Vec3(u[3], u[4], u[5]).norm();
-    if (v + w * (g.bound_centre.norm() + g.bound_radius) > set_.impact_speed) return false;  // bounds every point's
-  }
   return true;
 }
 

@@ -30,6 +30,7 @@ class StepLoop {
  public:
   static constexpr double kMaxSpeed = 100;  // m/s or rad/s, any generalized speed: above it the run blew up
   static constexpr int kMaxSubsteps = 16;
+  static constexpr double kImpactDepth = 0.1e-3;  // m: an explicit sub-step's longest travel into contact
 
   StepLoop(GraspSystem& system, const ServoCommand& command, const SimTK::State& start);
 
@@ -63,8 +64,6 @@ class StepLoop {
   std::array<std::size_t, 4> phase_steps() const;
 
  private:
-  // No neighbour that touches neither the gripper nor the target moves faster than impact_speed at any point.
-  bool neighbours_still() const;
   bool guards_pass();
   bool stop_with(Outcome o, std::string why);
   std::string pair_text(int pair, const char* verb) const;  // "the right finger touched the table"

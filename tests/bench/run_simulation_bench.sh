@@ -2,7 +2,7 @@
 # Runs `gripperlab bench` with the MuJoCo and ODE peers in the same run. The peers are this project's own programs
 # (tests/bench/peers/, the reference grasp written for each engine from the scene's facts), built here against
 # Debian's libmujoco-dev and libode-dev (`./setup.sh bench` installs them).
-# Usage: tests/bench/run_simulation_bench.sh [BUILD_DIR=build] [N=100] [BENCH OPTIONS, e.g. --implicit-step 1e-3]
+# Usage: tests/bench/run_simulation_bench.sh [BUILD_DIR=build] [N=100] [BENCH OPTIONS, e.g. --explicit-step 5e-4]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}

@@ -225,7 +225,7 @@ studies:
 }
 
 // One design for a part family: the objective is the weighted geometric mean of each member's stored Q (recomputed
-// here from the members' own evaluations), a floor (W >= 0.1 on the box) makes a design infeasible (Q 0, marked), and
+// here from the members' own evaluations), a floor (W >= 0.2 on the box) makes a design infeasible (Q 0, marked), and
 // the members' evaluations are the cache's: a single-cell study of one member with the same seed reuses the family's
 // seeds.
 TEST(Batch, AFamilyOptimisesOneDesignForEveryMemberFromTheirOwnEvaluations) {
@@ -243,7 +243,7 @@ designs:
   flat: {}
 studies:
   - {kind: optimize, name: family, params: [cut_depth, cut_angle], seed_designs: 2, max_evaluations: 2,
-     combine: geomean, cell_weights: {cyl/side: 2}, floors: {box/side: {W: 0.1}}}
+     combine: geomean, cell_weights: {cyl/side: 2}, floors: {box/side: {W: 0.2}}}
   - {kind: optimize, name: alone, objects: [cyl], params: [cut_depth, cut_angle], seed_designs: 2, max_evaluations: 2}
 )";
   const BatchSummary r = run(write_experiment(dir, text), dir / "out", 2);
@@ -270,7 +270,7 @@ studies:
     if (!label["valid"].get<bool>()) continue;
     const double q_cyl = members.at("cyl/side")["indices"]["Q"], q_box = members.at("box/side")["indices"]["Q"];
     const double w_box = members.at("box/side")["indices"]["W"]["value"];
-    if (w_box < 0.1) {
+    if (w_box < 0.2) {
       ++infeasible;
       EXPECT_EQ(label["Q"].get<double>(), 0.0);
       EXPECT_NE(label.value("infeasible", "").find("(floor on box/side)"), std::string::npos) << label.dump();

@@ -23,54 +23,76 @@ struct Reference : ReferenceSetup {
   }
 };
 
+// The steps the physics tests hold at: the default (implicit, 1 ms), the largest docs/physics.md allows (implicit,
+// 2 ms), and the explicit step (0.5 ms).
+struct StepCase {
+  const char* name;
+  bool implicit;
+  double step;
+};
+constexpr StepCase kSteps[] = {
+    {"implicit 1 ms", true, 1e-3}, {"implicit 2 ms", true, 2e-3}, {"explicit 0.5 ms", false, 0.5e-3}};
+Reference at(const StepCase& c) {
+  Reference ref;
+  ref.settings.implicit = c.implicit;
+  ref.settings.step = c.step;
+  return ref;
+}
+
 TEST(GraspSimulator, ReferenceGraspHoldsInForceBalance) {
-  const Reference ref;
-  const GraspRecord r = ref.run(Reference::side_grasp());
-  ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
-  EXPECT_NEAR(r.lift_gain, 0.1, 0.005);
-  EXPECT_LT(r.max_penetration, 0.5e-3);
-  EXPECT_LT(r.hold_creep, 0.1e-3);
-  EXPECT_GT(r.hold_creep, 0.0);  // a measured drift, not a frozen state
-  Eigen::Vector3d total = Eigen::Vector3d::Zero();
-  int right = 0, left = 0;
-  for (std::size_t i = 0; i < r.object_contacts.size(); ++i) {
-    total += r.object_contacts[i].force_W;
-    right += r.contact_finger[i] == 0;
-    left += r.contact_finger[i] == 1;
+  for (const StepCase& c : kSteps) {
+    SCOPED_TRACE(c.name);
+    const Reference ref = at(c);
+    const GraspRecord r = ref.run(Reference::side_grasp());
+    ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
+    EXPECT_NEAR(r.lift_gain, 0.1, 0.005);
+    EXPECT_LT(r.max_penetration, 0.5e-3);
+    EXPECT_LT(r.hold_creep, 0.1e-3);
+    EXPECT_GT(r.hold_creep, 0.0);  // a measured drift, not a frozen state
+    Eigen::Vector3d total = Eigen::Vector3d::Zero();
+    int right = 0, left = 0;
+    for (std::size_t i = 0; i < r.object_contacts.size(); ++i) {
+      total += r.object_contacts[i].force_W;
+      right += r.contact_finger[i] == 0;
+      left += r.contact_finger[i] == 1;
+    }
+    EXPECT_GT(right, 0);
+    EXPECT_GT(left, 0);
+    // At rest in the hand the contact forces carry the weight: m g up, within 2 %, and nothing sideways.
+    EXPECT_NEAR(total.z() / (0.1 * 9.81), 1.0, 0.02);
+    EXPECT_LT(total.head<2>().norm(), 0.02 * 0.1 * 9.81);
+    EXPECT_GT(r.wrench.epsilon, 0.0);  // pad contacts on both sides resist every wrench
+    // The full script's phases: each takes at least its duration in whole steps (sub-steps only add), and together
+    // they are every step taken.
+    const double settle_and_approach = ref.settings.settle_time + ref.settings.standoff / ref.settings.approach_speed +
+                                       ref.settings.dwell_time;
+    const double durations[4] = {settle_and_approach, ref.settings.close_time,
+                                 ref.settings.lift_height / ref.settings.lift_speed, ref.settings.hold_time};
+    std::size_t sum = 0;
+    for (int p = 0; p < 4; ++p) {
+      EXPECT_GE(r.phase_steps[p], static_cast<std::size_t>(durations[p] / ref.settings.step - 1)) << "phase " << p;
+      sum += r.phase_steps[p];
+    }
+    EXPECT_EQ(sum, r.steps);
   }
-  EXPECT_GT(right, 0);
-  EXPECT_GT(left, 0);
-  // At rest in the hand the contact forces carry the weight: m g up, within 2 %, and nothing sideways.
-  EXPECT_NEAR(total.z() / (0.1 * 9.81), 1.0, 0.02);
-  EXPECT_LT(total.head<2>().norm(), 0.02 * 0.1 * 9.81);
-  EXPECT_GT(r.wrench.epsilon, 0.0);  // pad contacts on both sides resist every wrench
-  // The full script's phases: each takes at least its duration in whole steps (sub-steps only add), and together
-  // they are every step taken.
-  const double settle_and_approach = ref.settings.settle_time + ref.settings.standoff / ref.settings.approach_speed +
-                                     ref.settings.dwell_time;
-  const double durations[4] = {settle_and_approach, ref.settings.close_time,
-                               ref.settings.lift_height / ref.settings.lift_speed, ref.settings.hold_time};
-  std::size_t sum = 0;
-  for (int p = 0; p < 4; ++p) {
-    EXPECT_GE(r.phase_steps[p], static_cast<std::size_t>(durations[p] / ref.settings.step - 1)) << "phase " << p;
-    sum += r.phase_steps[p];
-  }
-  EXPECT_EQ(sum, r.steps);
 }
 
 // Two fingers of force F hold a weight m g by friction when 2 mu F exceeds it: hold at 1.2 m g, drop at 0.8 m g.
 TEST(GraspSimulator, FrictionLimitDecidesHoldOrDrop) {
   const double mg = 0.1 * 9.81, force = 30;
-  for (const double ratio : {1.2, 0.8}) {
-    Reference ref;
-    ref.scene.friction.finger_object = ratio * mg / (2 * force);
-    const GraspRecord r = ref.run(Reference::side_grasp());
-    if (ratio > 1) {
-      EXPECT_NE(r.outcome, Outcome::dropped) << r.end_reason;
-      EXPECT_GT(r.lift_gain, 0.05);
-    } else {
-      EXPECT_EQ(r.outcome, Outcome::dropped) << r.end_reason;
-      EXPECT_LT(r.lift_gain, 0.05);
+  for (const StepCase& c : kSteps) {
+    for (const double ratio : {1.2, 0.8}) {
+      SCOPED_TRACE(c.name);
+      Reference ref = at(c);
+      ref.scene.friction.finger_object = ratio * mg / (2 * force);
+      const GraspRecord r = ref.run(Reference::side_grasp());
+      if (ratio > 1) {
+        EXPECT_NE(r.outcome, Outcome::dropped) << r.end_reason;
+        EXPECT_GT(r.lift_gain, 0.05);
+      } else {
+        EXPECT_EQ(r.outcome, Outcome::dropped) << r.end_reason;
+        EXPECT_LT(r.lift_gain, 0.05);
+      }
     }
   }
 }
@@ -87,23 +109,29 @@ TEST(GraspSimulator, EmptyAirIsMissed) {
 
 // Left alone on the table for over a second (the gripper grasps the air above it), the object drifts < 0.1 mm.
 TEST(GraspSimulator, ObjectAtRestOnTheTableStaysPut) {
-  Reference ref;
-  ref.settings.settle_time = 1.0;
-  const GraspRecord r = ref.run(Reference::side_grasp(0.2));
-  ASSERT_EQ(r.outcome, Outcome::missed);
-  EXPECT_GT(r.sim_time, 1.0);
-  EXPECT_LT(r.object_displacement, 0.1e-3);
-  EXPECT_LT(r.max_penetration, 0.5e-3);
+  for (const StepCase& c : kSteps) {
+    SCOPED_TRACE(c.name);
+    Reference ref = at(c);
+    ref.settings.settle_time = 1.0;
+    const GraspRecord r = ref.run(Reference::side_grasp(0.2));
+    ASSERT_EQ(r.outcome, Outcome::missed);
+    EXPECT_GT(r.sim_time, 1.0);
+    EXPECT_LT(r.object_displacement, 0.1e-3);
+    EXPECT_LT(r.max_penetration, 0.5e-3);
+  }
 }
 
 // The table is a box, not a half-space: an object standing past its edge falls freely, 1/2 g t^2.
 TEST(GraspSimulator, ObjectPastTheTableEdgeFallsFreely) {
-  Reference ref;
-  ref.scene.table.X_WB.translation().x() += 1.0;  // the cylinder now stands over air
-  const GraspRecord r = ref.run(Reference::side_grasp(0.2));
-  ASSERT_EQ(r.outcome, Outcome::missed) << r.end_reason;
-  const double fall = 0.5 * 9.81 * r.sim_time * r.sim_time;
-  EXPECT_NEAR(r.object_displacement, fall, 0.01 * fall);
+  for (const StepCase& c : kSteps) {
+    SCOPED_TRACE(c.name);
+    Reference ref = at(c);
+    ref.scene.table.X_WB.translation().x() += 1.0;  // the cylinder now stands over air
+    const GraspRecord r = ref.run(Reference::side_grasp(0.2));
+    ASSERT_EQ(r.outcome, Outcome::missed) << r.end_reason;
+    const double fall = 0.5 * 9.81 * r.sim_time * r.sim_time;
+    EXPECT_NEAR(r.object_displacement, fall, 0.01 * fall);
+  }
 }
 
 // Fingers whose opening (20 mm) is narrower than the cylinder (40 mm) come down on its top face: the arm drives it
@@ -133,18 +161,21 @@ TEST(GraspSimulator, PressingAnObjectIntoTheTableIsCollision) {
 // Fingers moulded around the cylinder touch it over a whole half-cylinder each: a contact far stiffer than the
 // usual step integrates, which the simulator sub-steps. The grasp must hold, centred, without deep penetration.
 TEST(GraspSimulator, MoldedFingersHoldTheirObjectWithoutBlowingUp) {
-  Reference ref;
-  const Eigen::Isometry3d X_WG = Reference::side_grasp();
-  const Eigen::Isometry3d X_OG = ref.scene.target.X_WO.inverse() * X_WG;
-  ref.gripper.custom_fingers = std::make_shared<const CustomFingers>(
-      molded_fingers(ref.gripper.design, *ref.scene.target.mesh, X_OG, 0.01));
-  const GraspRecord r = ref.run(X_WG);
-  ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
-  EXPECT_LT(r.max_penetration, 0.5e-3);
-  // The cavities hold its axis through the TCP: no offset along the closing axis x or the approach z.
-  EXPECT_LT(std::abs(r.X_GO_after.translation().x()), 1e-3);
-  EXPECT_LT(std::abs(r.X_GO_after.translation().z()), 1e-3);
-  EXPECT_LT(r.hold_creep, 0.1e-3);
+  for (const StepCase& c : kSteps) {
+    SCOPED_TRACE(c.name);
+    Reference ref = at(c);
+    const Eigen::Isometry3d X_WG = Reference::side_grasp();
+    const Eigen::Isometry3d X_OG = ref.scene.target.X_WO.inverse() * X_WG;
+    ref.gripper.custom_fingers = std::make_shared<const CustomFingers>(
+        molded_fingers(ref.gripper.design, *ref.scene.target.mesh, X_OG, 0.01));
+    const GraspRecord r = ref.run(X_WG);
+    ASSERT_EQ(r.outcome, Outcome::success) << r.end_reason;
+    EXPECT_LT(r.max_penetration, 0.5e-3);
+    // The cavities hold its axis through the TCP: no offset along the closing axis x or the approach z.
+    EXPECT_LT(std::abs(r.X_GO_after.translation().x()), 1e-3);
+    EXPECT_LT(std::abs(r.X_GO_after.translation().z()), 1e-3);
+    EXPECT_LT(r.hold_creep, 0.1e-3);
+  }
 }
 
 TEST(GraspSimulator, FingerDrivenIntoAFixedObstacleIsCollision) {
@@ -208,18 +239,21 @@ TEST(GraspSimulator, VGrooveCentresAnOffCentreCylinderAndFlatFingersDoNot) {
   const double offset = 0.004;
   Eigen::Isometry3d X_WG = Reference::side_grasp();
   X_WG.translation().x() -= offset;  // the TCP 4 mm short of the axis: the cylinder sits 4 mm deep along +z_G
-  for (const bool groove : {true, false}) {
-    Reference ref;
-    if (groove) {
-      ref.gripper.design.cut_depth = 0.008;
-      ref.gripper.design.cut_angle = 90 * 3.14159265358979 / 180;
+  for (const StepCase& c : kSteps) {
+    for (const bool groove : {true, false}) {
+      SCOPED_TRACE(c.name);
+      Reference ref = at(c);
+      if (groove) {
+        ref.gripper.design.cut_depth = 0.008;
+        ref.gripper.design.cut_angle = 90 * 3.14159265358979 / 180;
+      }
+      const GraspRecord r = ref.run(X_WG);
+      ASSERT_EQ(r.outcome, Outcome::success) << (groove ? "groove: " : "flat: ") << r.end_reason;
+      const double z_before = r.X_GO_before.translation().z(), z_after = r.X_GO_after.translation().z();
+      EXPECT_NEAR(z_before, offset, 1e-4);
+      if (groove) EXPECT_NEAR(z_after, 0.0, 1e-3) << "the groove did not centre the cylinder";
+      else EXPECT_NEAR(z_after, offset, 1e-3) << "flat fingers moved the cylinder";
     }
-    const GraspRecord r = ref.run(X_WG);
-    ASSERT_EQ(r.outcome, Outcome::success) << (groove ? "groove: " : "flat: ") << r.end_reason;
-    const double z_before = r.X_GO_before.translation().z(), z_after = r.X_GO_after.translation().z();
-    EXPECT_NEAR(z_before, offset, 1e-4);
-    if (groove) EXPECT_NEAR(z_after, 0.0, 1e-3) << "the groove did not centre the cylinder";
-    else EXPECT_NEAR(z_after, offset, 1e-3) << "flat fingers moved the cylinder";
   }
 }
 
