@@ -21,7 +21,7 @@ namespace glab {
 
 // The version of the simulation and evaluation code, part of every cached result's key: bump it whenever a change
 // can alter any simulated number, so stale results in a database are simulated again rather than reused.
-inline constexpr const char* kSimulationVersion = "gripperlab-sim-22";
+inline constexpr const char* kSimulationVersion = "gripperlab-sim-23";
 
 struct EvaluationSettings {
   std::size_t grasps = 100;  // filtered targets to simulate

@@ -30,7 +30,7 @@ const char* outcome_name(Outcome o);
 enum class Stepper { direct, simbody_integrator };
 
 struct SimulationSettings {
-  double step = 1e-3;             // s; with `implicit` the physics tests hold from 0.5 to 2 ms
+  double step = 1.5e-3;           // s; with `implicit` the physics tests hold from 0.5 to 2 ms
   Stepper stepper = Stepper::direct;
   // On (the default): from the close on, the contact's and the fingers' stiffness and damping taken linearly
   // implicitly (sim/detail/implicit_forces.hpp), a step without sub-steps; impacts and every step before the close

@@ -235,7 +235,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--ode", args->ode, "The ODE peer program (grasp_ode) to run on the reference batch");
   cmd->add_flag("--verbose", args->verbose, "One line per grasp");
   auto* implicit = cmd->add_option("--implicit-step", args->implicit_step,
-                                   "Run ours with the linearly implicit step at this step (s), instead of 1 ms")
+                                   "Run ours with the linearly implicit step at this step (s), instead of 1.5 ms")
                        ->check(CLI::Range(1e-5, 5e-3));
   cmd->add_option("--explicit-step", args->explicit_step,
                   "Run ours with the explicit step (semi-explicit Euler, sub-stepped) at this step (s), e.g. 5e-4 as "

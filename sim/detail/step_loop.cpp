@@ -71,6 +71,15 @@ bool StepLoop::step() {
   // step each, neighbours included: interference is measured when the lift ends (grasp_simulator.cpp), and Fig. 14's
   // interference counts are the explicit step's (docs/performance.md).
   const bool after_close = set_.implicit && now().getTime() >= command_.close_start;
+  // After the close, the choice is made on the forces at this step's start, evaluated with the implicit terms: the
+  // step reuses that evaluation (Simbody's cache), implicit or explicit, since a point's force does not depend on
+  // whether it is linearized. Without it the choice, and the first piece's sub-steps, would take the approach
+  // speed and the stiffness from the previous step's start, which in one implicit step a tumbling neighbour can
+  // outrun (docs/physics.md, "Where the step stays explicit").
+  if (after_close) {
+    sys_.contact->set_implicit_step(set_.step);
+    sys_.system.realize(now(), SimTK::Stage::Dynamics);
+  }
   const bool implicit = after_close && sys_.contact->approach_speed() <= set_.impact_speed;
   direct_step_.set_correction(implicit ? &implicit_ : nullptr);
   sys_.contact->set_implicit_step(implicit ? set_.step : 0);

@@ -23,7 +23,7 @@ struct Reference : ReferenceSetup {
   }
 };
 
-// The steps the physics tests hold at: the default (implicit, 1 ms), the largest docs/physics.md allows (implicit,
+// The steps the physics tests hold at: the default (implicit, 1.5 ms), the largest docs/physics.md allows (implicit,
 // 2 ms), and the explicit step (0.5 ms).
 struct StepCase {
   const char* name;
@@ -31,7 +31,7 @@ struct StepCase {
   double step;
 };
 constexpr StepCase kSteps[] = {
-    {"implicit 1 ms", true, 1e-3}, {"implicit 2 ms", true, 2e-3}, {"explicit 0.5 ms", false, 0.5e-3}};
+    {"implicit 1.5 ms", true, 1.5e-3}, {"implicit 2 ms", true, 2e-3}, {"explicit 0.5 ms", false, 0.5e-3}};
 Reference at(const StepCase& c) {
   Reference ref;
   ref.settings.implicit = c.implicit;
@@ -143,14 +143,14 @@ TEST(GraspSimulator, PressingAnObjectIntoTheTableIsCollision) {
     Reference ref;
     ref.gripper.design.stroke = 0.02;
     ref.settings.implicit = implicit;
-    if (implicit) ref.settings.step = 1e-3;
+    if (!implicit) ref.settings.step = 0.5e-3;
     Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
     X_WG.linear().col(0) = Eigen::Vector3d::UnitY();   // closing along y
     X_WG.linear().col(1) = Eigen::Vector3d::UnitX();
     X_WG.linear().col(2) = -Eigen::Vector3d::UnitZ();  // approaching from above
     X_WG.translation() << 0, 0, 0.03;
     const GraspRecord r = ref.run(X_WG);
-    const char* which = implicit ? "implicit 1 ms" : "explicit";
+    const char* which = implicit ? "implicit, the default step" : "explicit 0.5 ms";
     EXPECT_EQ(r.outcome, Outcome::collision) << which << ", " << outcome_name(r.outcome) << ": " << r.end_reason;
     EXPECT_NE(r.end_reason.find("pressed the object '"), std::string::npos) << which << ": " << r.end_reason;
     EXPECT_NE(r.end_reason.find("' into the table"), std::string::npos) << which << ": " << r.end_reason;
@@ -336,6 +336,25 @@ TEST(GraspSimulator, DirectStepIsSimbodysSemiExplicitEulerBitForBit) {
       EXPECT_GT(r[0].steps, r[0].sim_time / ref.settings.step + 10) << "no sub-steps: not the stiff case";
     }
   }
+}
+
+// A neighbour knocked over in the approach tumbles on the table at about 13 rad/s, and in one implicit step a new part
+// of its rim goes 1.2 mm into the table. The next step must be chosen, and its first piece sub-stepped, on the forces
+// at its own start (step_loop.cpp): chosen on those of the step before, it saw neither that contact's speed nor its
+// stiffness, took one explicit sub-step of 0.5 ms, and flung the neighbour at 111 rad/s. No force in the scene can
+// spin a part up that fast, so a run that ends `unstable` here is the step's failure. The grasp is Fig. 14's side
+// task, design b (chamfered), planner index 35028, one of three such grasps at the 1.5 ms step.
+TEST(GraspSimulator, AStepIsChosenOnTheForcesAtItsStart) {
+  RotorcapSideSetup setup = rotorcap_side_setup();
+  setup.gripper.design.chamfer_depth = 1;  // experiments/designs/b-chamfered.yaml
+  setup.gripper.design.chamfer_angle = std::numbers::pi / 4;
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  X_WG.linear() = Eigen::Quaterniond(0.7262396631503412, 0.6829500946127329, -0.06371772250490691,
+                                     -0.0457730463758478).toRotationMatrix();
+  X_WG.translation() << -3.34541216015791e-05, -0.00022552936854200564, 0.0713145322526757;
+  const GraspRecord r = GraspSimulator(setup.scene, setup.gripper, SimulationSettings{}, 10).simulate(X_WG);
+  EXPECT_NE(r.outcome, Outcome::unstable) << r.end_reason;
+  EXPECT_GT(r.lift_start, r.close_start);  // the run reached the lift: the tumble is after the close
 }
 
 // The skin lists only choose which sample points each force evaluation looks at: records are the same to the bit
