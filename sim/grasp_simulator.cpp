@@ -112,8 +112,8 @@ void skip_free_close(GraspSystem& sys, StepLoop& loop, ServoCommand& cmd, const 
 bool close_fingers(GraspSystem& sys, StepLoop& loop, const ServoCommand& cmd) {
   const SimulationSettings& set = sys.model.settings;
   // Stopped: both fingers slower than 1 mm/s for at least 5 ms (counted in steps, so that no rounding of times
-  // decides it: 3 steps of 2 ms, 4 of 1.5 ms, 5 of 1 ms).
-  const int still_steps = std::max(1, static_cast<int>(std::ceil(5e-3 / set.step * (1 - 1e-12))));
+  // decides it).
+  const int still_steps = StepLoop::steps_spanning(5e-3, set.step);
   int still = 0;
   return loop.run_until(cmd.close_start + set.close_time, [&] {
     const SimTK::State& s = loop.now();
@@ -135,7 +135,7 @@ bool hold(GraspSystem& sys, StepLoop& loop, double lift_end, Hold& h) {
   const SimulationSettings& set = sys.model.settings;
   h.X_GO_settled = sys.X_GO(loop.now());
   std::vector<Eigen::Vector3d> window;
-  const std::size_t window_steps = static_cast<std::size_t>(std::ceil(0.01 / set.step * (1 - 1e-12)));  // >= 10 ms
+  const std::size_t window_steps = static_cast<std::size_t>(StepLoop::steps_spanning(0.01, set.step));
   return loop.run_until(lift_end + set.hold_time, [&] {
     const Eigen::Isometry3d cur = sys.X_GO(loop.now());
     if (!h.settled && loop.now().getTime() >= lift_end + 0.05) {

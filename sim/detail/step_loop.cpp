@@ -89,7 +89,7 @@ bool StepLoop::step() {
   // centre of mass. The rate is held, decaying over ~35 ms, after a stiff contact: one that chatters on and off
   // would otherwise be re-entered at the full step at every impact.
   const int pieces =
-      implicit ? 1 : std::max(1, static_cast<int>(std::ceil(set_.step / set_.explicit_step * (1 - 1e-12))));
+      implicit ? 1 : steps_spanning(set_.step, set_.explicit_step);
   const double t0 = now().getTime();
   const double length = set_.step / pieces;
   for (int piece = 1; piece <= pieces; ++piece) {

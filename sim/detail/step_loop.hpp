@@ -8,7 +8,9 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "sim/detail/grasp_system.hpp"
@@ -31,6 +33,11 @@ class StepLoop {
   static constexpr double kMaxSpeed = 100;  // m/s or rad/s, any generalized speed: above it the run blew up
   static constexpr int kMaxSubsteps = 16;
   static constexpr double kImpactDepth = 0.1e-3;  // m: an explicit sub-step's longest travel into contact
+  // The fewest steps of length `step` that span `duration` (at least one), exact multiples not rounded up by the
+  // division's round-off: 4 of 1.5 ms span 5 ms, 5 of 1 ms.
+  static int steps_spanning(double duration, double step) {
+    return std::max(1, static_cast<int>(std::ceil(duration / step * (1 - 1e-12))));
+  }
 
   StepLoop(GraspSystem& system, const ServoCommand& command, const SimTK::State& start);
 
